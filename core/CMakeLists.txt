@@ -1,0 +1,22 @@
+# The portable core: no platform code, no I/O, no threads, no globals.
+add_library(lnslab_core STATIC
+  src/distance_table.cpp
+  src/generators.cpp
+  src/grid.cpp
+  src/instance.cpp
+  src/map_format.cpp
+  src/path.cpp
+  src/path_table.cpp
+  src/paths_format.cpp
+  src/prioritized_planning.cpp
+  src/rng.cpp
+  src/scenario_format.cpp
+  src/sipp.cpp
+  src/space_time_astar.cpp
+  src/space_time_index.cpp
+  src/text_lines.cpp
+  src/validator.cpp
+)
+target_include_directories(lnslab_core PUBLIC include)
+target_compile_features(lnslab_core PUBLIC cxx_std_20)
+target_link_libraries(lnslab_core PRIVATE lnslab_warnings)

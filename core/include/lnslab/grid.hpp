@@ -1,0 +1,66 @@
+#pragma once
+/// @file grid.hpp
+/// A 4-connected grid graph. Vertex id = row * width + column; blocked cells are vertices with no
+/// edges. Neighbour lists are precomputed into a flat array so the planners never allocate.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace lnslab {
+
+/// Sentinel for "no vertex".
+inline constexpr int kNoVertex = -1;
+
+/// Passable cells of a rectangular map and their 4-neighbourhoods.
+class Grid {
+public:
+    /// An empty 0x0 grid.
+    Grid() = default;
+    /// Builds a grid from row-major passability flags, 1 = passable (`cells.size() == width * height`).
+    Grid(int width, int height, std::vector<std::uint8_t> cells);
+
+    /// Number of columns.
+    int width() const { return width_; }
+    /// Number of rows.
+    int height() const { return height_; }
+    /// Number of cells (passable or not); vertex ids lie in [0, cell_count()).
+    int cell_count() const { return width_ * height_; }
+    /// Number of passable cells.
+    int free_cell_count() const { return free_cells_; }
+
+    /// Vertex id of (row, column); no bounds check.
+    int vertex(int row, int column) const { return row * width_ + column; }
+    /// Row of vertex `v`.
+    int row(int v) const { return v / width_; }
+    /// Column of vertex `v`.
+    int column(int v) const { return v % width_; }
+    /// True when (row, column) lies inside the map.
+    bool contains(int row, int column) const {
+        return row >= 0 && row < height_ && column >= 0 && column < width_;
+    }
+
+    /// True when vertex `v` is a passable cell.
+    bool passable(int v) const { return passable_[static_cast<std::size_t>(v)] != 0; }
+    /// Passable 4-neighbours of `v` in the fixed order up, left, right, down.
+    std::span<const std::int32_t> neighbors(int v) const {
+        return {&neighbors_[static_cast<std::size_t>(v) * 4], degree_[static_cast<std::size_t>(v)]};
+    }
+    /// Number of passable 4-neighbours of `v`.
+    int degree(int v) const { return degree_[static_cast<std::size_t>(v)]; }
+    /// True when `u` and `v` are passable 4-neighbours.
+    bool adjacent(int u, int v) const;
+
+    /// Row-major passability flags.
+    const std::vector<std::uint8_t>& passability() const { return passable_; }
+
+private:
+    int width_ = 0;
+    int height_ = 0;
+    int free_cells_ = 0;
+    std::vector<std::uint8_t> passable_;
+    std::vector<std::int32_t> neighbors_;  // 4 slots per vertex, first degree_[v] used
+    std::vector<std::uint8_t> degree_;
+};
+
+}  // namespace lnslab

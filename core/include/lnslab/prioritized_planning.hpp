@@ -1,0 +1,50 @@
+#pragma once
+/// @file prioritized_planning.hpp
+/// Prioritized planning (Erdmann & Lozano-Perez 1987): agents planned one after another with
+/// SIPP, each avoiding the paths of those before it.
+
+#include <cstdint>
+#include <span>
+
+#include "lnslab/clock.hpp"
+#include "lnslab/instance.hpp"
+#include "lnslab/path.hpp"
+#include "lnslab/path_table.hpp"
+#include "lnslab/rng.hpp"
+#include "lnslab/sipp.hpp"
+#include "lnslab/status.hpp"
+
+namespace lnslab {
+
+/// What an initial solver did.
+struct InitialSolveStats {
+    bool solved = false;
+    int attempts = 0;           ///< priority orders tried (or repair rounds)
+    double seconds = 0.0;       ///< time spent, by the injected clock
+    PlannerStats planner;       ///< single-agent planner counters
+};
+
+/// Plans `order` one agent at a time against `table` (which receives each path as it is found),
+/// writing paths into `solution`. Agent k of the order gets cost bound `cost_bound(k)`.
+/// Returns the number of agents planned: on a shortfall the paths planned so far stay in `table`
+/// and `solution`, and the caller decides what to undo.
+template <class CostBound>
+int plan_in_order(std::span<const int> order, Sipp& planner, PathTable& table, Solution& solution,
+                  CostBound cost_bound) {
+    int planned = 0;
+    for (const int agent : order) {
+        Path& path = solution[static_cast<std::size_t>(agent)];
+        if (!planner.plan(agent, table, cost_bound(planned), path)) return planned;
+        table.insert(agent, path);
+        ++planned;
+    }
+    return planned;
+}
+
+/// Prioritized planning as an initial solver: a random priority order from `rng`; when some agent
+/// has no path, restart with a fresh order, until `deadline`. On success `solution` holds one
+/// trimmed path per agent.
+Status solve_prioritized(const Instance& instance, Rng& rng, const Deadline& deadline, Solution& solution,
+                         InitialSolveStats& stats);
+
+}  // namespace lnslab

@@ -1,0 +1,110 @@
+#include "lnslab/sipp.hpp"
+
+#include <algorithm>
+
+namespace lnslab {
+namespace {
+
+// The latest arrival at a neighbour reachable from a span ending at `span_last`.
+int latest_departure_arrival(int span_last) { return span_last == kForever ? kForever : span_last + 1; }
+
+}  // namespace
+
+Sipp::Sipp(const Instance& instance)
+    : instance_(instance),
+      first_at_vertex_(static_cast<std::size_t>(instance.grid().cell_count()), -1),
+      vertex_stamp_(static_cast<std::size_t>(instance.grid().cell_count()), 0) {}
+
+void Sipp::generate(int vertex, int span_last, int arrival, int parent, int f) {
+    ++stats_.generated;
+    const auto v = static_cast<std::size_t>(vertex);
+    if (vertex_stamp_[v] != stamp_) {
+        vertex_stamp_[v] = stamp_;
+        first_at_vertex_[v] = -1;
+    }
+    for (int n = first_at_vertex_[v]; n != -1; n = nodes_[static_cast<std::size_t>(n)].next_at_vertex) {
+        Node& node = nodes_[static_cast<std::size_t>(n)];
+        if (node.span_last != span_last) continue;
+        if (node.closed || node.arrival <= arrival) return;
+        node.arrival = arrival;  // a cheaper way into this span: re-queue (the old entry goes stale)
+        node.parent = parent;
+        open_.push({f, arrival, n});
+        return;
+    }
+    const auto id = static_cast<std::int32_t>(nodes_.size());
+    nodes_.push_back({vertex, span_last, arrival, parent, first_at_vertex_[v], false});
+    first_at_vertex_[v] = id;
+    open_.push({f, arrival, id});
+}
+
+bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& path) {
+    ++stats_.calls;
+    timed_out_ = false;
+    const int start = instance_.agent(agent).start;
+    const int goal = instance_.agent(agent).goal;
+    const DistanceRow h = instance_.distances_to_goal(agent);
+    if (table.parked_from(goal) != kForever) return false;  // someone else stays on our goal
+    FreeSpan span{};
+    if (!table.next_free_span(start, 0, span) || span.first != 0) return false;
+    // Nobody may pass the goal after we settle there: a lower bound on the arrival.
+    const int earliest_finish = table.last_visit(goal) + 1;
+
+    ++stamp_;
+    if (stamp_ == 0) {  // wrapped: stale stamps could collide, so reset them
+        std::fill(vertex_stamp_.begin(), vertex_stamp_.end(), 0);
+        stamp_ = 1;
+    }
+    nodes_.clear();
+    open_.clear();
+    const int root_f = std::max(h[start], earliest_finish);
+    if (root_f > cost_upper_bound) return false;
+    generate(start, span.last, 0, -1, root_f);
+
+    while (!open_.empty()) {
+        const OpenEntry entry = open_.pop();
+        Node& node = nodes_[static_cast<std::size_t>(entry.node)];
+        if (node.closed || node.arrival != entry.arrival) continue;  // stale entry
+        node.closed = true;
+        if ((++stats_.expansions & 4095) == 0 && deadline_ != nullptr && deadline_->expired()) {
+            timed_out_ = true;
+            return false;
+        }
+        const int u = node.vertex;
+        const int arrival = node.arrival;
+        const int latest = latest_departure_arrival(node.span_last);
+        if (u == goal && node.span_last == kForever) {
+            build_path(entry.node, path);
+            return true;
+        }
+        for (const int v : instance_.grid().neighbors(u)) {
+            const int hv = h[v];
+            int t = arrival + 1;
+            while (t <= latest && table.next_free_span(v, t, span) && span.first <= latest) {
+                int at = span.first;
+                // Arriving at `at` means leaving u at at-1; only a swap can still forbid it, and
+                // only when u's span ends at at-1 (the swapping agent occupies u at `at`).
+                if (at == latest && table.move_blocked(u, v, at - 1)) ++at;
+                if (at <= span.last && at <= latest) {
+                    const int f = std::max(at + hv, earliest_finish);
+                    if (f > cost_upper_bound) break;  // later spans of v arrive later still
+                    generate(v, span.last, at, entry.node, f);
+                }
+                if (span.last == kForever) break;
+                t = span.last + 1;
+            }
+        }
+    }
+    return false;
+}
+
+void Sipp::build_path(int goal_node, Path& path) const {
+    const Node* node = &nodes_[static_cast<std::size_t>(goal_node)];
+    path.assign(static_cast<std::size_t>(node->arrival) + 1, node->vertex);
+    while (node->parent != -1) {
+        const Node& parent = nodes_[static_cast<std::size_t>(node->parent)];
+        for (int t = parent.arrival; t < node->arrival; ++t) path[static_cast<std::size_t>(t)] = parent.vertex;
+        node = &parent;
+    }
+}
+
+}  // namespace lnslab

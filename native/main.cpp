@@ -1,0 +1,35 @@
+// lnslab: anytime MAPF by large neighborhood search, from the command line.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "exit_codes.hpp"
+#include "gen_command.hpp"
+#include "solve_command.hpp"
+
+int main(int argc, char** argv) {
+    using namespace lnslab::native;
+    CLI::App app("lnslab: anytime multi-agent path finding by large neighborhood search", "lnslab");
+    app.require_subcommand(1);
+    SolveOptions solve;
+    GenMapOptions gen_map;
+    GenScenarioOptions gen_scenario;
+    CLI::App& solve_cmd = add_solve_command(app, solve);
+    CLI::App& gen_cmd = add_gen_command(app, gen_map, gen_scenario);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "lnslab: error: %s (see 'lnslab --help')\n", e.what());
+        return kExitUsage;
+    }
+    if (solve_cmd.parsed()) return run_solve(solve);
+    if (gen_cmd.parsed()) {
+        if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
+        return run_gen_scenario(gen_scenario);
+    }
+    return kExitUsage;
+}

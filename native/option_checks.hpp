@@ -1,0 +1,20 @@
+#pragma once
+// CLI11 validators with short messages (CLI11's own PositiveNumber prints the full double range).
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace lnslab::native {
+
+/// Accepts numbers greater than zero.
+inline CLI::Validator positive() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            double value = 0.0;
+            if (!CLI::detail::lexical_cast(text, value) || !(value > 0.0)) return "must be positive, got " + text;
+            return {};
+        },
+        "POSITIVE");
+}
+
+}  // namespace lnslab::native

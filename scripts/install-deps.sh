@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian packages lnslab needs, only those missing.
+#   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON (enough for `make demo`)
+#   scripts/install-deps.sh all      plus GoogleTest, Google Benchmark, Emscripten, Node.js, Chromium
+set -euo pipefail
+
+profile="${1:-all}"
+packages=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev)
+if [ "$profile" = all ]; then
+  packages+=(libgtest-dev libbenchmark-dev emscripten chromium)
+  # Node.js runs the wasm tests; keep an existing installation (e.g. from NodeSource).
+  command -v node >/dev/null 2>&1 || packages+=(nodejs)
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
+elif [ "$profile" != native ]; then
+  echo "usage: $0 [native|all]" >&2
+  exit 2
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "Installing: ${missing[*]}"
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+    echo "error: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

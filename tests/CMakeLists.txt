@@ -1,0 +1,31 @@
+# The determinism check runs in both builds: its pinned hash proves native and WebAssembly agree.
+add_executable(lnslab_determinism_check determinism_check.cpp)
+target_link_libraries(lnslab_determinism_check PRIVATE lnslab_core lnslab_warnings)
+add_test(NAME determinism_check COMMAND lnslab_determinism_check)
+
+if(EMSCRIPTEN)
+  return()
+endif()
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(lnslab_tests
+  distance_table_test.cpp
+  generators_test.cpp
+  map_format_test.cpp
+  path_table_test.cpp
+  paths_format_test.cpp
+  prioritized_planning_test.cpp
+  rng_test.cpp
+  scenario_format_test.cpp
+  sipp_test.cpp
+  random_scenes.cpp
+  validator_test.cpp
+  test_support.cpp
+)
+target_link_libraries(lnslab_tests PRIVATE lnslab_core lnslab_warnings GTest::gtest_main)
+target_compile_definitions(lnslab_tests PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}")
+gtest_discover_tests(lnslab_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR}/maps)

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# End-to-end checks of the `lnslab` command line: outputs, files written, error lines, exit codes.
+#   tests/cli_test.sh <lnslab binary> <project maps folder>
+set -uo pipefail
+lnslab="$1"
+maps="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+# expect <exit code> <stderr substring> -- command...
+expect() {
+  local code="$1" needle="$2"
+  shift 3
+  "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  if [ "$got" -ne "$code" ]; then
+    echo "FAIL: '$*' exited $got, expected $code"; cat "$work/err"; failures=$((failures + 1)); return
+  fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" "$work/err"; then
+    echo "FAIL: '$*' stderr lacks '$needle':"; cat "$work/err"; failures=$((failures + 1)); return
+  fi
+  if [ "$code" -eq 2 ] && [ "$(wc -l <"$work/err")" -ne 1 ]; then
+    echo "FAIL: '$*' error is not one line:"; cat "$work/err"; failures=$((failures + 1))
+  fi
+}
+
+map="$maps/lnslab-random-32-32-15.map"
+scen="$maps/lnslab-random-32-32-15-1.scen"
+
+# A good run writes its JSON and paths and reports validity.
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 50 --out "$work/r.json" --paths "$work/p.txt"
+grep -q '"valid": true' "$work/r.json" || { echo "FAIL: result.json lacks valid=true"; failures=$((failures + 1)); }
+grep -q '"sum_of_distances"' "$work/r.json" || { echo "FAIL: result.json lacks sum_of_distances"; failures=$((failures + 1)); }
+[ "$(wc -l <"$work/p.txt")" -eq 50 ] || { echo "FAIL: paths file should have 50 lines"; failures=$((failures + 1)); }
+grep -q '^Agent 0: ([0-9]*,[0-9]*)' "$work/p.txt" || { echo "FAIL: paths format"; failures=$((failures + 1)); }
+grep -q '^valid  *yes' "$work/out" || { echo "FAIL: summary lacks 'valid yes'"; cat "$work/out"; failures=$((failures + 1)); }
+
+# Same seed, same solution; the hash is in the JSON.
+"$lnslab" solve --map "$map" --scen "$scen" --agents 50 --seed 3 --out "$work/a.json" >/dev/null
+"$lnslab" solve --map "$map" --scen "$scen" --agents 50 --seed 3 --out "$work/b.json" >/dev/null
+[ "$(grep solution_hash "$work/a.json")" = "$(grep solution_hash "$work/b.json")" ] ||
+  { echo "FAIL: same seed gave different solutions"; failures=$((failures + 1)); }
+
+# Usage errors and bad files: one line on stderr, exit code 2.
+expect 2 "--agents is required" -- "$lnslab" solve --map "$map" --scen "$scen"
+expect 2 "cannot read '$work/missing.map'" -- "$lnslab" solve --map "$work/missing.map" --scen "$scen" --agents 5
+expect 2 "it is a directory" -- "$lnslab" solve --map "$work" --scen "$scen" --agents 5
+printf 'type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n' >"$work/bad.map"
+expect 2 "map line 6: unknown cell 'x' at column 1" -- "$lnslab" solve --map "$work/bad.map" --scen "$scen" --agents 5
+expect 2 "does not match the map's 16x16" -- "$lnslab" solve --map "$maps/lnslab-empty-16-16.map" --scen "$scen" --agents 5
+expect 2 "the scenario has 200 agents, 201 requested" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 201
+expect 2 "--agents" -- "$lnslab" solve --map "$map" --scen "$scen" --agents -3
+expect 2 "--init" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --init cbs
+expect 2 "cannot write" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --out "$work/no/such/dir/r.json"
+expect 2 "A subcommand is required" -- "$lnslab"
+expect 0 "" -- "$lnslab" --help
+
+# Generators write files the solver accepts.
+expect 0 "" -- "$lnslab" gen map --type warehouse --shelf-rows 3 --shelf-columns 3 --out "$work/w.map"
+expect 0 "" -- "$lnslab" gen scen --map "$work/w.map" --agents 20 --seed 4 --out "$work/w.scen"
+expect 0 "" -- "$lnslab" solve --map "$work/w.map" --scen "$work/w.scen" --agents 20
+expect 2 "obstacle percentage must be in [0, 100)" -- "$lnslab" gen map --type random --obstacles 120 --out "$work/x.map"
+expect 2 "cannot place 500 agents" -- "$lnslab" gen scen --map "$maps/lnslab-empty-16-16.map" --agents 500 --out "$work/x.scen"
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures CLI check(s) failed"
+  exit 1
+fi
+echo "all CLI checks passed"

@@ -1,0 +1,48 @@
+#include "test_support.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "lnslab/map_format.hpp"
+
+namespace lnslab::testing {
+
+std::string maps_dir() {
+    if (const char* env = std::getenv("LNSLAB_MAPS"); env != nullptr && *env != '\0') return env;
+    return LNSLAB_DEFAULT_MAPS;
+}
+
+bool have_map_file(const std::string& file) { return std::ifstream(maps_dir() + "/" + file).good(); }
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+Grid grid_from_rows(const std::vector<std::string>& rows) {
+    const int height = static_cast<int>(rows.size());
+    const int width = height == 0 ? 0 : static_cast<int>(rows[0].size());
+    std::vector<std::uint8_t> passable;
+    for (const std::string& row : rows) {
+        for (const char c : row) passable.push_back(c == '@' ? 0 : 1);
+    }
+    return Grid(width, height, std::move(passable));
+}
+
+Result<Instance> instance_from_rows(const std::vector<std::string>& rows, const std::vector<std::vector<int>>& agents) {
+    Grid grid = grid_from_rows(rows);
+    std::vector<Agent> list;
+    for (const auto& a : agents) list.push_back({grid.vertex(a[1], a[0]), grid.vertex(a[3], a[2]), 0});
+    return Instance::create(std::move(grid), std::move(list));
+}
+
+Result<Instance> benchmark_instance(const std::string& map, int scenario, int agents) {
+    const std::string map_text = read_file(maps_dir() + "/" + map + ".map");
+    const std::string scen_text = read_file(maps_dir() + "/" + map + "-random-" + std::to_string(scenario) + ".scen");
+    return load_instance(map_text, scen_text, agents);
+}
+
+}  // namespace lnslab::testing

@@ -1,0 +1,30 @@
+#pragma once
+// Shared helpers for the tests: the benchmark folder, files, and tiny instances drawn as text.
+
+#include <string>
+#include <vector>
+
+#include "lnslab/instance.hpp"
+
+namespace lnslab::testing {
+
+/// Folder of the MovingAI benchmark: $LNSLAB_MAPS, else the build's default (../shared/maps).
+std::string maps_dir();
+
+/// True when `maps_dir()` holds `file`.
+bool have_map_file(const std::string& file);
+
+/// Contents of a file (empty string if unreadable).
+std::string read_file(const std::string& path);
+
+/// A grid from rows of '.' (free) and '@' (blocked).
+Grid grid_from_rows(const std::vector<std::string>& rows);
+
+/// An instance on `rows` with agents given as {start x, start y, goal x, goal y}; aborts the test
+/// (via a fatal assertion in the caller's scope) when invalid, so check is_ok().
+Result<Instance> instance_from_rows(const std::vector<std::string>& rows, const std::vector<std::vector<int>>& agents);
+
+/// The first `agents` agents of `<map>-random-<scenario>.scen` from the benchmark folder.
+Result<Instance> benchmark_instance(const std::string& map, int scenario, int agents);
+
+}  // namespace lnslab::testing
