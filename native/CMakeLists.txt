@@ -5,6 +5,9 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(lnslab
   main.cpp
   file_io.cpp
+  iteration_log.cpp
+  progress_line.cpp
+  solve_report.cpp
   gen_command.cpp
   solve_command.cpp
 )

@@ -2,33 +2,60 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <filesystem>
-#include <nlohmann/json.hpp>
+#include <limits>
 
 #include "exit_codes.hpp"
 #include "file_io.hpp"
-#include "option_checks.hpp"
-#include "lnslab/instance.hpp"
+#include "iteration_log.hpp"
 #include "lnslab/paths_format.hpp"
-#include "lnslab/prioritized_planning.hpp"
+#include "lnslab/session.hpp"
 #include "lnslab/validator.hpp"
+#include "option_checks.hpp"
+#include "progress_line.hpp"
+#include "solve_report.hpp"
 #include "steady_clock.hpp"
 
 namespace lnslab::native {
 namespace {
 
-std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+SessionConfig session_config(const SolveOptions& o) {
+    SessionConfig config;
+    config.initial_solver = *parse_initial_solver(o.init);
+    config.initial_time_limit = o.init_time_limit;
+    config.seed = o.seed;
+    LnsOptions& lns = config.lns;
+    lns.strategy = *parse_strategy(o.strategy);
+    lns.strategy_options.adaptive_reaction = o.adaptive_reaction;
+    lns.strategy_options.adaptive_decay = o.adaptive_decay;
+    lns.neighborhood_size = o.neighborhood_size;
+    lns.replanner = o.replan == "pbs" ? ReplannerKind::kPbs : ReplannerKind::kPrioritized;
+    lns.pbs.node_limit = o.pbs_node_limit;
+    lns.pbs.time_cap = o.pbs_time_cap;
+    lns.acceptance = o.accept == "strict" ? Acceptance::kStrict : Acceptance::kNonWorsening;
+    lns.budget_clock = o.clock == "core" ? BudgetClock::kCore : BudgetClock::kWall;
+    // An iteration limit alone means no time limit.
+    const bool only_iterations = o.max_iterations >= 0 && !o.time_limit_given;
+    lns.time_limit = only_iterations ? std::numeric_limits<double>::infinity() : o.time_limit;
+    lns.max_iterations = o.max_iterations;
+    return config;
+}
 
-std::string hex(std::uint64_t value) {
-    char buffer[17];
-    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
-    return buffer;
+std::string progress_text(const Lns& lns) {
+    char line[160];
+    std::snprintf(line, sizeof line, "lns %8.2f s core  %9lld iterations  delay %lld", lns.core_time(),
+                  static_cast<long long>(lns.iterations()), static_cast<long long>(lns.delay()));
+    return line;
+}
+
+Status write_result(const SolveOptions& o, const SolveReport& report) {
+    if (o.out_path.empty()) return Status::ok();
+    return write_text_file(o.out_path, result_json(report).dump(2) + "\n");
 }
 
 }  // namespace
 
 CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
-    CLI::App& cmd = *app.add_subcommand("solve", "Solve a MovingAI instance and report the solution");
+    CLI::App& cmd = *app.add_subcommand("solve", "Solve a MovingAI instance: initial solution, then anytime LNS");
     cmd.add_option("--map", o.map_path, "MovingAI .map file")->required();
     cmd.add_option("--scen", o.scenario_path, "MovingAI .scen file")->required();
     cmd.add_option("--agents", o.agents, "Use the first K agents of the scenario")->required()->check(positive());
@@ -37,8 +64,42 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     cmd.add_option("--init-time-limit", o.init_time_limit, "Seconds for the initial solver")
         ->check(positive())
         ->capture_default_str();
+    cmd.add_option("--strategy", o.strategy, "Neighborhood selection")
+        ->check(CLI::IsMember({"random-walk", "random-walk-prob", "intersection", "random", "adaptive"}))
+        ->capture_default_str();
+    cmd.add_option("--neighborhood-size", o.neighborhood_size, "Agents replanned per iteration (M)")
+        ->check(positive())
+        ->capture_default_str();
+    cmd.add_option("--time-limit", o.time_limit, "LNS seconds on --clock (0: initial solution only)")
+        ->check(CLI::Range(0.0, 1e9))
+        ->capture_default_str()
+        ->each([&o](const std::string&) { o.time_limit_given = true; });
+    cmd.add_option("--max-iterations", o.max_iterations, "Stop after this many LNS iterations (alone: no time limit)")
+        ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
+    cmd.add_option("--accept", o.accept, "Accept a replanned neighborhood when its cost is lower (strict) or not higher")
+        ->check(CLI::IsMember({"strict", "non-worsening"}))
+        ->capture_default_str();
+    cmd.add_option("--replan", o.replan, "Replan solver: prioritized planning or priority-based search")
+        ->check(CLI::IsMember({"pp", "pbs"}))
+        ->capture_default_str();
+    cmd.add_option("--pbs-node-limit", o.pbs_node_limit, "PBS: priority-tree nodes per replan before giving up")
+        ->check(positive())
+        ->capture_default_str();
+    cmd.add_option("--pbs-time-cap", o.pbs_time_cap, "PBS: seconds per replan before giving up")
+        ->check(positive())
+        ->capture_default_str();
+    cmd.add_option("--clock", o.clock, "What --time-limit counts: core (selection + replanning) or wall time")
+        ->check(CLI::IsMember({"core", "wall"}))
+        ->capture_default_str();
+    cmd.add_option("--adaptive-reaction", o.adaptive_reaction, "Adaptive: reaction factor r")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd.add_option("--adaptive-decay", o.adaptive_decay, "Adaptive: decay factor d")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
     cmd.add_option("--out", o.out_path, "Write the result as JSON to this file");
-    cmd.add_option("--paths", o.paths_path, "Write the paths ('Agent i: (x,y)->...') to this file");
+    cmd.add_option("--paths", o.paths_path, "Write the final paths ('Agent i: (x,y)->...') to this file");
+    cmd.add_option("--log", o.log_path, "Write one CSV row per LNS iteration to this file");
     cmd.add_flag("--validate,!--no-validate", o.validate, "Check the solution with the independent validator (default on)");
     return cmd;
 }
@@ -48,69 +109,50 @@ int run_solve(const SolveOptions& o) {
     if (!map_text.is_ok()) return fail_input(map_text.message());
     Result<std::string> scen_text = read_text_file(o.scenario_path);
     if (!scen_text.is_ok()) return fail_input(scen_text.message());
-    Result<Instance> loaded = load_instance(map_text.value(), scen_text.value(), o.agents);
-    if (!loaded.is_ok()) {
-        return fail_input(loaded.message());
-    }
-    const Instance& instance = loaded.value();
-
     SteadyClock clock;
-    Rng rng(o.seed);
-    Solution solution;
-    InitialSolveStats init_stats;
-    const Status solved = solve_prioritized(instance, rng, Deadline(clock, o.init_time_limit), solution, init_stats);
+    Session session(clock);
+    if (Status s = session.load(map_text.value(), scen_text.value(), o.agents); !s.is_ok()) return fail_input(s.message());
+    if (Status s = session.configure(session_config(o)); !s.is_ok()) return fail_input(s.message());
+    IterationLog log;
+    if (!o.log_path.empty()) {
+        if (Status s = log.open(o.log_path); !s.is_ok()) return fail_input(s.message());
+    }
+    const Instance& instance = *session.instance();
 
+    const Status started = session.start();
+    SolveReport report{o, instance, session.initial_stats(), started};
+    if (!started.is_ok()) {
+        print_summary(report);
+        if (Status s = write_result(o, report); !s.is_ok()) return fail_input(s.message());
+        return kExitNoSolution;
+    }
+    report.initial_sum_of_costs = sum_of_costs(*session.initial_solution());
+    const Lns& lns = *session.search();
+    ProgressLine progress;
+    while (!lns.finished()) {
+        session.step(std::numeric_limits<double>::infinity(), 1);
+        if (log.is_open()) log.write(lns.last_iteration());
+        progress.update(clock.now_seconds(), progress_text(lns));
+    }
+    progress.finish();
+    if (Status s = log.close(); !s.is_ok()) return fail_input(s.message());
+
+    const Solution& solution = *session.solution();
+    report.lns = lns.iterations() > 0 ? &lns : nullptr;
+    report.solution = &solution;
     Violation violation;
-    if (solved.is_ok() && o.validate) violation = validate_solution(instance, solution);
-    const std::int64_t soc = solved.is_ok() ? sum_of_costs(solution) : -1;
-    const std::int64_t delay = solved.is_ok() ? soc - instance.sum_of_distances() : -1;
-    const Grid& grid = instance.grid();
-
-    std::printf("instance        %s / %s, %d agents (%dx%d map, %d free cells)\n", file_name(o.map_path).c_str(),
-                file_name(o.scenario_path).c_str(), instance.agent_count(), grid.width(), grid.height(),
-                grid.free_cell_count());
-    std::printf("seed            %llu\n", static_cast<unsigned long long>(o.seed));
-    std::printf("sum of dists    %lld\n", static_cast<long long>(instance.sum_of_distances()));
-    if (solved.is_ok()) {
-        std::printf("initial (%s)    %.3f s, %d priority order%s, %.1f us per agent planned\n", o.init.c_str(),
-                    init_stats.seconds, init_stats.attempts, init_stats.attempts == 1 ? "" : "s",
-                    1e6 * init_stats.seconds / static_cast<double>(std::max<std::int64_t>(1, init_stats.planner.calls)));
-        std::printf("sum of costs    %lld\n", static_cast<long long>(soc));
-        std::printf("delay           %lld\n", static_cast<long long>(delay));
-        std::printf("valid           %s\n", !o.validate ? "not checked" : violation.ok() ? "yes" : violation.message.c_str());
-    } else {
-        std::printf("initial (%s)    failed after %.3f s: %s\n", o.init.c_str(), init_stats.seconds, solved.message().c_str());
+    if (o.validate) {
+        violation = validate_solution(instance, solution);
+        report.violation = &violation;
     }
-
-    if (!o.out_path.empty()) {
-        nlohmann::ordered_json j;
-        j["map"] = o.map_path;
-        j["scen"] = o.scenario_path;
-        j["agents"] = instance.agent_count();
-        j["seed"] = o.seed;
-        j["sum_of_distances"] = instance.sum_of_distances();
-        nlohmann::ordered_json init;
-        init["solver"] = o.init;
-        init["solved"] = solved.is_ok();
-        init["sum_of_costs"] = solved.is_ok() ? nlohmann::ordered_json(soc) : nlohmann::ordered_json(nullptr);
-        init["delay"] = solved.is_ok() ? nlohmann::ordered_json(delay) : nlohmann::ordered_json(nullptr);
-        init["time_s"] = init_stats.seconds;
-        init["attempts"] = init_stats.attempts;
-        init["planner_calls"] = init_stats.planner.calls;
-        init["planner_expansions"] = init_stats.planner.expansions;
-        if (!solved.is_ok()) init["error"] = solved.message();
-        j["initial"] = init;
-        j["valid"] = solved.is_ok() && o.validate ? nlohmann::ordered_json(violation.ok()) : nlohmann::ordered_json(nullptr);
-        if (!violation.ok()) j["validation_error"] = violation.message;
-        if (solved.is_ok()) j["solution_hash"] = hex(solution_hash(solution));
-        if (Status s = write_text_file(o.out_path, j.dump(2) + "\n"); !s.is_ok()) return fail_input(s.message());
+    print_summary(report);
+    if (Status s = write_result(o, report); !s.is_ok()) return fail_input(s.message());
+    if (!o.paths_path.empty()) {
+        if (Status s = write_text_file(o.paths_path, write_paths(instance.grid(), solution)); !s.is_ok()) {
+            return fail_input(s.message());
+        }
     }
-    if (!o.paths_path.empty() && solved.is_ok()) {
-        if (Status s = write_text_file(o.paths_path, write_paths(grid, solution)); !s.is_ok()) return fail_input(s.message());
-    }
-    if (!solved.is_ok()) return kExitNoSolution;
-    if (!violation.ok()) return kExitInvalidSolution;
-    return kExitOk;
+    return violation.ok() ? kExitOk : kExitInvalidSolution;
 }
 
 }  // namespace lnslab::native

@@ -1,5 +1,5 @@
 #pragma once
-// `lnslab solve`: load an instance, find a solution, check it, report it.
+// `lnslab solve`: load an instance, find an initial solution, improve it by LNS, check it, report it.
 
 #include <cstdint>
 #include <string>
@@ -18,8 +18,21 @@ struct SolveOptions {
     std::uint64_t seed = 0;
     std::string init = "pp";
     double init_time_limit = 10.0;
+    std::string strategy = "adaptive";
+    int neighborhood_size = 8;
+    double time_limit = 60.0;
+    bool time_limit_given = false;
+    std::int64_t max_iterations = -1;
+    std::string accept = "strict";
+    std::string replan = "pp";
+    int pbs_node_limit = 1000;
+    double pbs_time_cap = 0.6;
+    std::string clock = "core";
+    double adaptive_reaction = 0.01;
+    double adaptive_decay = 0.01;
     std::string out_path;
     std::string paths_path;
+    std::string log_path;
     bool validate = true;
 };
 

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian packages lnslab needs, only those missing.
-#   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON (enough for `make demo`)
-#   scripts/install-deps.sh all      plus GoogleTest, Google Benchmark, Emscripten, Node.js, Chromium
+#   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON, GoogleTest, Google Benchmark
+#                                    (the whole native build: `make demo`, `make bench`)
+#   scripts/install-deps.sh all      plus Emscripten, Node.js and Chromium (`make test`)
 set -euo pipefail
 
 profile="${1:-all}"
-packages=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev)
+packages=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
 if [ "$profile" = all ]; then
-  packages+=(libgtest-dev libbenchmark-dev emscripten chromium)
+  packages+=(emscripten chromium)
   # Node.js runs the wasm tests; keep an existing installation (e.g. from NodeSource).
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)

@@ -13,12 +13,18 @@ include(GoogleTest)
 add_executable(lnslab_tests
   distance_table_test.cpp
   generators_test.cpp
+  lns_fixture.cpp
+  lns_test.cpp
   map_format_test.cpp
+  metrics_test.cpp
+  neighborhood_test.cpp
   path_table_test.cpp
+  pbs_test.cpp
   paths_format_test.cpp
   prioritized_planning_test.cpp
   rng_test.cpp
   scenario_format_test.cpp
+  session_test.cpp
   sipp_test.cpp
   random_scenes.cpp
   validator_test.cpp

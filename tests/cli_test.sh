@@ -29,18 +29,37 @@ map="$maps/lnslab-random-32-32-15.map"
 scen="$maps/lnslab-random-32-32-15-1.scen"
 
 # A good run writes its JSON and paths and reports validity.
-expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 50 --out "$work/r.json" --paths "$work/p.txt"
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 50 --time-limit 0 --out "$work/r.json" --paths "$work/p.txt"
 grep -q '"valid": true' "$work/r.json" || { echo "FAIL: result.json lacks valid=true"; failures=$((failures + 1)); }
 grep -q '"sum_of_distances"' "$work/r.json" || { echo "FAIL: result.json lacks sum_of_distances"; failures=$((failures + 1)); }
 [ "$(wc -l <"$work/p.txt")" -eq 50 ] || { echo "FAIL: paths file should have 50 lines"; failures=$((failures + 1)); }
 grep -q '^Agent 0: ([0-9]*,[0-9]*)' "$work/p.txt" || { echo "FAIL: paths format"; failures=$((failures + 1)); }
 grep -q '^valid  *yes' "$work/out" || { echo "FAIL: summary lacks 'valid yes'"; cat "$work/out"; failures=$((failures + 1)); }
 
-# Same seed, same solution; the hash is in the JSON.
-"$lnslab" solve --map "$map" --scen "$scen" --agents 50 --seed 3 --out "$work/a.json" >/dev/null
-"$lnslab" solve --map "$map" --scen "$scen" --agents 50 --seed 3 --out "$work/b.json" >/dev/null
+# LNS: an iteration limit alone is exact and deterministic; the log has one row per iteration.
+for run in a b; do
+  expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 150 --seed 3 --strategy random-walk-prob \
+    --max-iterations 200 --out "$work/$run.json" --log "$work/$run.csv"
+done
 [ "$(grep solution_hash "$work/a.json")" = "$(grep solution_hash "$work/b.json")" ] ||
-  { echo "FAIL: same seed gave different solutions"; failures=$((failures + 1)); }
+  { echo "FAIL: same seed and iterations gave different solutions"; failures=$((failures + 1)); }
+grep -q '"iterations": 200,' "$work/a.json" || { echo "FAIL: iteration limit not exact"; failures=$((failures + 1)); }
+[ "$(wc -l <"$work/a.csv")" -eq 201 ] || { echo "FAIL: log should have 200 rows and a header"; failures=$((failures + 1)); }
+head -1 "$work/a.csv" | grep -q '^iteration,core_time_s,wall_time_s,strategy,neighborhood_size,old_sum_of_costs,new_sum_of_costs,accepted,selection_us,replan_us$' ||
+  { echo "FAIL: log header"; failures=$((failures + 1)); }
+for key in '"final"' '"auc"' '"auc_1e4"' '"curve"' '"iterations_per_second"' '"core_time_s"' '"wall_time_s"' '"stop_reason": "iteration limit"'; do
+  grep -q "$key" "$work/a.json" || { echo "FAIL: result.json lacks $key"; failures=$((failures + 1)); }
+done
+# The final delay in the JSON equals the last point of the curve.
+node -e '
+const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+if (j.final.delay !== j.curve[j.curve.length - 1].delay) throw new Error("curve end differs from final delay");
+if (j.final.delay > j.initial.delay) throw new Error("delay grew");
+if (j.valid !== true) throw new Error("not valid");
+' "$work/a.json" || failures=$((failures + 1))
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --time-limit 0.3 --clock wall --accept non-worsening \
+  --strategy intersection --neighborhood-size 4 --out "$work/t.json"
+grep -q '"stop_reason": "time limit"' "$work/t.json" || { echo "FAIL: wall time limit"; failures=$((failures + 1)); }
 
 # Usage errors and bad files: one line on stderr, exit code 2.
 expect 2 "--agents is required" -- "$lnslab" solve --map "$map" --scen "$scen"
@@ -52,14 +71,18 @@ expect 2 "does not match the map's 16x16" -- "$lnslab" solve --map "$maps/lnslab
 expect 2 "the scenario has 200 agents, 201 requested" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 201
 expect 2 "--agents" -- "$lnslab" solve --map "$map" --scen "$scen" --agents -3
 expect 2 "--init" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --init cbs
-expect 2 "cannot write" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --out "$work/no/such/dir/r.json"
+expect 2 "--strategy" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --strategy bandit
+expect 2 "--neighborhood-size: must be positive" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --neighborhood-size 0
+expect 2 "--time-limit" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --time-limit -1
+expect 2 "cannot write" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --log "$work/no/such/dir/log.csv"
+expect 2 "cannot write" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --time-limit 0 --out "$work/no/such/dir/r.json"
 expect 2 "A subcommand is required" -- "$lnslab"
 expect 0 "" -- "$lnslab" --help
 
 # Generators write files the solver accepts.
 expect 0 "" -- "$lnslab" gen map --type warehouse --shelf-rows 3 --shelf-columns 3 --out "$work/w.map"
 expect 0 "" -- "$lnslab" gen scen --map "$work/w.map" --agents 20 --seed 4 --out "$work/w.scen"
-expect 0 "" -- "$lnslab" solve --map "$work/w.map" --scen "$work/w.scen" --agents 20
+expect 0 "" -- "$lnslab" solve --map "$work/w.map" --scen "$work/w.scen" --agents 20 --time-limit 0.2
 expect 2 "obstacle percentage must be in [0, 100)" -- "$lnslab" gen map --type random --obstacles 120 --out "$work/x.map"
 expect 2 "cannot place 500 agents" -- "$lnslab" gen scen --map "$maps/lnslab-empty-16-16.map" --agents 500 --out "$work/x.scen"
 

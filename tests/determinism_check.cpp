@@ -1,25 +1,28 @@
 // The golden determinism check, built natively and for WebAssembly: generates an instance from a
-// fixed seed, solves it, validates it, and compares the solution hash with the pinned value.
+// fixed seed, solves it with prioritized planning, improves it with 300 iterations of every LNS
+// strategy, validates it, and compares the solution hash with the pinned value.
 // Both builds must print the same hash; a change to any algorithm that alters results must
 // update the pin deliberately.
 
 #include <cstdio>
+#include <string>
 
 #include "lnslab/generators.hpp"
 #include "lnslab/instance.hpp"
+#include "lnslab/lns.hpp"
 #include "lnslab/prioritized_planning.hpp"
 #include "lnslab/validator.hpp"
 
 namespace {
-constexpr unsigned long long kGoldenHash = 0x0bc82d8a3d8e2dd5ULL;
+constexpr unsigned long long kGoldenHash = 0xdd11f8a93c87d5abULL;
 }
 
 int main() {
     using namespace lnslab;
     Rng rng(7);
     Result<Grid> grid = generate_random_map(24, 24, 15.0, rng);
-    Result<std::vector<ScenarioEntry>> entries = generate_scenario(grid.value(), "check.map", 40, rng);
-    Result<std::vector<Agent>> agents = select_agents(entries.value(), grid.value(), 40);
+    Result<std::vector<ScenarioEntry>> entries = generate_scenario(grid.value(), "check.map", 110, rng);
+    Result<std::vector<Agent>> agents = select_agents(entries.value(), grid.value(), 110);
     Result<Instance> instance = Instance::create(grid.value(), agents.value());
     if (!instance.is_ok()) {
         std::printf("instance failed: %s\n", instance.message().c_str());
@@ -32,6 +35,19 @@ int main() {
     if (!status.is_ok()) {
         std::printf("solve failed: %s\n", status.message().c_str());
         return 1;
+    }
+    for (const StrategyKind kind : {StrategyKind::kRandomWalk, StrategyKind::kRandomWalkProb,
+                                    StrategyKind::kIntersection, StrategyKind::kRandom, StrategyKind::kAdaptive}) {
+        LnsOptions options;
+        options.strategy = kind;
+        options.max_iterations = 300;
+        options.seed = 5;
+        auto lns = std::move(Lns::create(instance.value(), solution, options, clock)).value();
+        while (lns->iterate()) {
+        }
+        solution = lns->solution();
+        std::printf("%-17s sum_of_costs=%lld\n", std::string(strategy_name(kind)).c_str(),
+                    static_cast<long long>(lns->sum_of_costs()));
     }
     const Violation v = validate_solution(instance.value(), solution);
     const auto hash = static_cast<unsigned long long>(solution_hash(solution));

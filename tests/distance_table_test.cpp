@@ -46,7 +46,7 @@ TEST(DistanceTable, MatchesBruteForceOnRandomMaps) {
         for (std::size_t i = 0; i < goals.size(); ++i) {
             const std::vector<int> expected = brute_force(g, goals[i]);
             for (int v = 0; v < g.cell_count(); ++v) {
-                ASSERT_EQ(table.distance(static_cast<int>(i), v), expected[static_cast<std::size_t>(v)])
+                ASSERT_EQ(table.distance(static_cast<int>(i), g, v), expected[static_cast<std::size_t>(v)])
                     << "trial " << trial << " goal " << goals[i] << " cell " << v;
             }
         }
@@ -57,9 +57,9 @@ TEST(DistanceTable, TwoBytesPerFreeCellPerGoal) {
     const Grid g = generate_empty_map(50, 40).value();
     const std::vector<int> goals = {0, 7, 99};
     const DistanceTable table(g, goals);
-    // Rows hold one extra slot shared by blocked cells; the slot map costs 4 bytes per cell.
-    EXPECT_EQ(table.memory_bytes(), (50u * 40u + 1u) * 3u * 2u + 50u * 40u * 4u);
-    EXPECT_EQ(table.distance(1, g.vertex(39, 49)), 39 + 42);
+    // Rows hold one extra slot shared by blocked cells.
+    EXPECT_EQ(table.memory_bytes(), (50u * 40u + 1u) * 3u * 2u);
+    EXPECT_EQ(table.distance(1, g, g.vertex(39, 49)), 39 + 42);
 }
 
 TEST(DistanceTable, LongCorridorsSwitchToWideStorage) {
@@ -76,11 +76,10 @@ TEST(DistanceTable, LongCorridorsSwitchToWideStorage) {
     const DistanceTable table(g, goals);
     const int far = g.vertex(height - 1, (((height - 1) / 2) % 2 == 0) ? width - 1 : 0);
     // 200 laps of (row + 2 connector steps) and the last row: 200 * (width + 1) + width - 1.
-    EXPECT_EQ(table.distance(0, far), 200 * (width + 1) + width - 1);
-    EXPECT_EQ(table.distance(0, g.vertex(2, width - 1)), width + 1);
-    EXPECT_EQ(table.distance(0, g.vertex(1, 0)), kUnreachable);  // blocked cell
-    EXPECT_EQ(table.memory_bytes(), static_cast<std::size_t>(g.free_cell_count() + 1) * 4u +
-                                        static_cast<std::size_t>(width * height) * 4u);
+    EXPECT_EQ(table.distance(0, g, far), 200 * (width + 1) + width - 1);
+    EXPECT_EQ(table.distance(0, g, g.vertex(2, width - 1)), width + 1);
+    EXPECT_EQ(table.distance(0, g, g.vertex(1, 0)), kUnreachable);  // blocked cell
+    EXPECT_EQ(table.memory_bytes(), static_cast<std::size_t>(g.free_cell_count() + 1) * 4u);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ TEST(ScenarioFormat, BenchmarkScenariosLoad) {
     const auto first = parse_scenario(testing::read_file(testing::maps_dir() + "/den520d-random-1.scen")).value()[0];
     EXPECT_EQ(r.value().agent(0).start, first.start_y * 256 + first.start_x);
     // 2 bytes per free cell per agent: den520d with 900 agents needs about 51 MB.
-    EXPECT_LE(r.value().distance_memory_bytes(), 900u * (28178u + 1u) * 2u + 256u * 257u * 4u);
+    EXPECT_EQ(r.value().distance_memory_bytes(), 900u * (28178u + 1u) * 2u);
 }
 
 }  // namespace

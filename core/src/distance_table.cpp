@@ -50,23 +50,19 @@ bool fill_row(const Grid& grid, const std::int32_t* slot, int source, Cell* row,
 }  // namespace
 
 DistanceTable::DistanceTable(const Grid& grid, std::span<const int> goals) {
-    slot_.assign(static_cast<std::size_t>(grid.cell_count()), grid.free_cell_count());
-    std::int32_t next_slot = 0;
-    for (int v = 0; v < grid.cell_count(); ++v) {
-        if (grid.passable(v)) slot_[static_cast<std::size_t>(v)] = next_slot++;
-    }
+    const std::int32_t* slot = grid.free_index_map();
     row_size_ = static_cast<std::size_t>(grid.free_cell_count()) + 1;
     std::vector<int> queue;
     queue.reserve(static_cast<std::size_t>(grid.free_cell_count()));
     narrow_.assign(row_size_ * goals.size(), DistanceRow::kNarrowUnreachable);
     for (std::size_t g = 0; g < goals.size(); ++g) {
-        if (!fill_row(grid, slot_.data(), goals[g], narrow_.data() + g * row_size_, DistanceRow::kNarrowUnreachable,
+        if (!fill_row(grid, slot, goals[g], narrow_.data() + g * row_size_, DistanceRow::kNarrowUnreachable,
                       queue)) {
             // Rare huge maze whose distances exceed 65534: store 4 bytes per cell instead.
             std::vector<std::uint16_t>().swap(narrow_);
             wide_.assign(row_size_ * goals.size(), DistanceRow::kWideUnreachable);
             for (std::size_t k = 0; k < goals.size(); ++k) {
-                fill_row(grid, slot_.data(), goals[k], wide_.data() + k * row_size_, DistanceRow::kWideUnreachable,
+                fill_row(grid, slot, goals[k], wide_.data() + k * row_size_, DistanceRow::kWideUnreachable,
                          queue);
             }
             return;
@@ -74,9 +70,9 @@ DistanceTable::DistanceTable(const Grid& grid, std::span<const int> goals) {
     }
 }
 
-DistanceRow DistanceTable::row(int index) const {
+DistanceRow DistanceTable::row(int index, const Grid& grid) const {
     DistanceRow r;
-    r.slot_ = slot_.data();
+    r.slot_ = grid.free_index_map();
     const std::size_t offset = static_cast<std::size_t>(index) * row_size_;
     if (wide_.empty()) {
         r.narrow_ = narrow_.data() + offset;

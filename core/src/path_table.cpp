@@ -42,7 +42,7 @@ void PathTable::remove(int agent, std::span<const std::int32_t> path) {
         while (it != list.end() && it->time == time && it->agent != agent) ++it;
         assert(it != list.end() && it->time == time);
         if (it != list.end() && it->time == time) list.erase(it);
-        index_.erase(path[t], time);
+        index_.erase(path[t], time, agent);
     }
     const auto goal = static_cast<std::size_t>(path[last]);
     if (parked_agent_[goal] == agent) {
@@ -64,13 +64,24 @@ bool PathTable::next_free_span(int v, int t, FreeSpan& out) const {
     auto it = std::lower_bound(list.begin(), list.end(), t,
                                [](const Visit& visit, int value) { return visit.time < value; });
     int first = t;
-    while (it != list.end() && it->time == first) {  // skip a run of occupied steps
-        ++first;
+    // Skip a run of occupied steps (several agents may share a step when stored paths overlap).
+    while (it != list.end() && it->time <= first) {
+        if (it->time == first) ++first;
         ++it;
     }
     if (first >= parked) return false;
     out.first = first;
-    out.last = it == list.end() ? (parked == kForever ? kForever : parked - 1) : std::min(it->time, parked) - 1;
+    out.agent_before = it != list.begin() && (it - 1)->time == first - 1 ? (it - 1)->agent : kNoAgent;
+    if (it != list.end() && it->time < parked) {
+        out.last = it->time - 1;
+        out.agent_after = it->agent;
+    } else if (parked != kForever) {
+        out.last = parked - 1;
+        out.agent_after = parked_agent_[static_cast<std::size_t>(v)];
+    } else {
+        out.last = kForever;
+        out.agent_after = kNoAgent;
+    }
     return true;
 }
 

@@ -18,6 +18,11 @@ Rng::Rng(std::uint64_t seed) {
     for (auto& word : state_) word = splitmix64(seed);
 }
 
+std::uint64_t Rng::derive_seed(std::uint64_t seed, std::uint64_t stream) {
+    std::uint64_t x = seed ^ (stream * 0xD1B54A32D192ED03ULL);
+    return splitmix64(x);
+}
+
 std::uint64_t Rng::next_u64() {
     const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
     const std::uint64_t t = state_[1] << 17;
@@ -42,6 +47,17 @@ std::uint32_t Rng::below(std::uint32_t bound) {
         }
     }
     return static_cast<std::uint32_t>(product >> 32);
+}
+
+std::uint64_t Rng::below64(std::uint64_t bound) {
+    if (bound <= 0xFFFFFFFFULL) return below(static_cast<std::uint32_t>(bound));
+    // Mask to the next power of two and reject: unbiased and portable.
+    std::uint64_t mask = bound - 1;
+    for (int shift = 1; shift < 64; shift <<= 1) mask |= mask >> shift;
+    for (;;) {
+        const std::uint64_t x = next_u64() & mask;
+        if (x < bound) return x;
+    }
 }
 
 int Rng::between(int low, int high) {

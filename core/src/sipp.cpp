@@ -15,7 +15,7 @@ Sipp::Sipp(const Instance& instance)
       first_at_vertex_(static_cast<std::size_t>(instance.grid().cell_count()), -1),
       vertex_stamp_(static_cast<std::size_t>(instance.grid().cell_count()), 0) {}
 
-void Sipp::generate(int vertex, int span_last, int arrival, int parent, int f) {
+void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, int f) {
     ++stats_.generated;
     const auto v = static_cast<std::size_t>(vertex);
     if (vertex_stamp_[v] != stamp_) {
@@ -24,7 +24,7 @@ void Sipp::generate(int vertex, int span_last, int arrival, int parent, int f) {
     }
     for (int n = first_at_vertex_[v]; n != -1; n = nodes_[static_cast<std::size_t>(n)].next_at_vertex) {
         Node& node = nodes_[static_cast<std::size_t>(n)];
-        if (node.span_last != span_last) continue;
+        if (node.span_last != span.last) continue;
         if (node.closed || node.arrival <= arrival) return;
         node.arrival = arrival;  // a cheaper way into this span: re-queue (the old entry goes stale)
         node.parent = parent;
@@ -32,7 +32,7 @@ void Sipp::generate(int vertex, int span_last, int arrival, int parent, int f) {
         return;
     }
     const auto id = static_cast<std::int32_t>(nodes_.size());
-    nodes_.push_back({vertex, span_last, arrival, parent, first_at_vertex_[v], false});
+    nodes_.push_back({vertex, span.last, span.agent_after, arrival, parent, first_at_vertex_[v], false});
     first_at_vertex_[v] = id;
     open_.push({f, arrival, id});
 }
@@ -58,7 +58,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
     open_.clear();
     const int root_f = std::max(h[start], earliest_finish);
     if (root_f > cost_upper_bound) return false;
-    generate(start, span.last, 0, -1, root_f);
+    generate(span, start, 0, -1, root_f);
 
     while (!open_.empty()) {
         const OpenEntry entry = open_.pop();
@@ -72,22 +72,26 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         const int u = node.vertex;
         const int arrival = node.arrival;
         const int latest = latest_departure_arrival(node.span_last);
+        const int ender = node.span_ender;
         if (u == goal && node.span_last == kForever) {
             build_path(entry.node, path);
             return true;
         }
-        for (const int v : instance_.grid().neighbors(u)) {
-            const int hv = h[v];
+        const std::span<const std::int32_t> next = instance_.grid().neighbors(u);
+        const std::span<const std::int32_t> next_index = instance_.grid().neighbor_free_indices(u);
+        for (std::size_t k = 0; k < next.size(); ++k) {
+            const int v = next[k];
+            const int hv = h.at_free_index(next_index[k]);
             int t = arrival + 1;
             while (t <= latest && table.next_free_span(v, t, span) && span.first <= latest) {
                 int at = span.first;
-                // Arriving at `at` means leaving u at at-1; only a swap can still forbid it, and
-                // only when u's span ends at at-1 (the swapping agent occupies u at `at`).
-                if (at == latest && table.move_blocked(u, v, at - 1)) ++at;
+                // Arriving at `at` means leaving u at at-1; only a swap can still forbid it: the
+                // agent on v at at-1 moving onto u at `at`, which ends u's span there.
+                if (at == latest && ender != kNoAgent && span.agent_before == ender) ++at;
                 if (at <= span.last && at <= latest) {
                     const int f = std::max(at + hv, earliest_finish);
                     if (f > cost_upper_bound) break;  // later spans of v arrive later still
-                    generate(v, span.last, at, entry.node, f);
+                    generate(span, v, at, entry.node, f);
                 }
                 if (span.last == kForever) break;
                 t = span.last + 1;

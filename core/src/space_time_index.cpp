@@ -33,13 +33,14 @@ void SpaceTimeIndex::insert(int v, int t, int agent) {
     agents_[i] = agent;
 }
 
-void SpaceTimeIndex::erase(int v, int t) {
+void SpaceTimeIndex::erase(int v, int t, int agent) {
     const std::uint64_t key = pack(v, t);
     std::size_t i = slot(key);
     while (keys_[i] != key) {
         if (keys_[i] == kEmpty) return;
         i = (i + 1) & mask_;
     }
+    if (agents_[i] != agent) return;
     // Backward-shift deletion keeps every probe chain unbroken without tombstones.
     std::size_t hole = i;
     for (std::size_t j = (i + 1) & mask_; keys_[j] != kEmpty; j = (j + 1) & mask_) {

@@ -19,10 +19,12 @@ inline constexpr int kUnreachable = 1 << 30;
 class DistanceRow {
 public:
     /// Distance from `v` to the goal, or kUnreachable.
-    int operator[](int v) const {
-        const auto i = static_cast<std::size_t>(slot_[v]);
-        if (narrow_ != nullptr) return narrow_[i] == kNarrowUnreachable ? kUnreachable : narrow_[i];
-        return wide_[i] == kWideUnreachable ? kUnreachable : static_cast<int>(wide_[i]);
+    int operator[](int v) const { return at_free_index(slot_[v]); }
+    /// Distance from the vertex with Grid::free_index() `i` to the goal, or kUnreachable.
+    int at_free_index(int i) const {
+        const auto k = static_cast<std::size_t>(i);
+        if (narrow_ != nullptr) return narrow_[k] == kNarrowUnreachable ? kUnreachable : narrow_[k];
+        return wide_[k] == kWideUnreachable ? kUnreachable : static_cast<int>(wide_[k]);
     }
 
 private:
@@ -41,19 +43,18 @@ public:
     /// Runs one BFS per goal on `grid`.
     DistanceTable(const Grid& grid, std::span<const int> goals);
 
-    /// Distances to goal number `index`.
-    DistanceRow row(int index) const;
+    /// Distances to goal number `index`; `grid` must be the table's grid (or an equal copy).
+    DistanceRow row(int index, const Grid& grid) const;
     /// Distance from `v` to goal number `index`, or kUnreachable.
-    int distance(int index, int v) const { return row(index)[v]; }
+    int distance(int index, const Grid& grid, int v) const { return row(index, grid)[v]; }
     /// Bytes held by the table.
     std::size_t memory_bytes() const {
-        return narrow_.capacity() * sizeof(std::uint16_t) + wide_.capacity() * sizeof(std::uint32_t) +
-               slot_.capacity() * sizeof(std::int32_t);
+        return narrow_.capacity() * sizeof(std::uint16_t) + wide_.capacity() * sizeof(std::uint32_t);
     }
 
 private:
-    // Free cells get slots 0..free-1; every blocked cell shares slot `free`, which stays unreachable.
-    std::vector<std::int32_t> slot_;
+    // Rows are indexed by Grid::free_index(); every blocked cell shares the last slot, which stays
+    // unreachable.
     std::size_t row_size_ = 0;
     std::vector<std::uint16_t> narrow_;
     std::vector<std::uint32_t> wide_;  // used instead of narrow_ when a distance exceeds 65534

@@ -51,6 +51,16 @@ public:
     /// True when `u` and `v` are passable 4-neighbours.
     bool adjacent(int u, int v) const;
 
+    /// Dense index of passable vertex `v` in [0, free_cell_count()); blocked cells all map to
+    /// free_cell_count(). Tables over free cells (distances) are indexed by it.
+    int free_index(int v) const { return free_index_[static_cast<std::size_t>(v)]; }
+    /// free_index() of each of neighbors(v), in the same order (saves a lookup in hot loops).
+    std::span<const std::int32_t> neighbor_free_indices(int v) const {
+        return {&neighbor_free_index_[static_cast<std::size_t>(v) * 4], degree_[static_cast<std::size_t>(v)]};
+    }
+    /// The whole free_index() map, one entry per cell.
+    const std::int32_t* free_index_map() const { return free_index_.data(); }
+
     /// Row-major passability flags.
     const std::vector<std::uint8_t>& passability() const { return passable_; }
 
@@ -60,7 +70,9 @@ private:
     int free_cells_ = 0;
     std::vector<std::uint8_t> passable_;
     std::vector<std::int32_t> neighbors_;  // 4 slots per vertex, first degree_[v] used
+    std::vector<std::int32_t> neighbor_free_index_;  // free_index() of each entry of neighbors_
     std::vector<std::uint8_t> degree_;
+    std::vector<std::int32_t> free_index_;
 };
 
 }  // namespace lnslab

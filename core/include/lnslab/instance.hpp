@@ -33,9 +33,9 @@ public:
     std::span<const Agent> agents() const { return agents_; }
 
     /// Distances from every cell to agent `i`'s goal.
-    DistanceRow distances_to_goal(int i) const { return distances_.row(i); }
+    DistanceRow distances_to_goal(int i) const { return distances_.row(i, grid_); }
     /// Shortest distance from `v` to agent `i`'s goal (kUnreachable if none).
-    int distance(int i, int v) const { return distances_.distance(i, v); }
+    int distance(int i, int v) const { return distances_.distance(i, grid_, v); }
     /// d(s_i, g_i): agent `i`'s cost when it ignores everyone else.
     int shortest_cost(int i) const { return distance(i, agent(i).start); }
     /// Sum over agents of d(s_i, g_i): the lower bound on any solution's sum of costs.

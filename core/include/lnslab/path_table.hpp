@@ -18,14 +18,21 @@ inline constexpr int kNoAgent = -1;
 /// Time step meaning "never" / "unbounded".
 inline constexpr int kForever = std::numeric_limits<int>::max();
 
-/// A run of consecutive free time steps [first, last] at one vertex (last may be kForever).
+/// A run of consecutive free time steps [first, last] at one vertex (last may be kForever), with
+/// the agents on the vertex just before and just after it: what a planner needs to rule out
+/// swaps without further lookups.
 struct FreeSpan {
     int first;
     int last;
+    int agent_before;  ///< at the vertex at first - 1, or kNoAgent
+    int agent_after;   ///< at the vertex at last + 1 (moving or parking), or kNoAgent
 };
 
 /// Occupancy of (vertex, time) by the stored paths. A path of cost T occupies path[t] at each t < T
-/// and parks at path[T] from T on. At most one agent per (vertex, time) and per parking vertex.
+/// and parks at path[T] from T on. Normally at most one agent per (vertex, time); stored paths may
+/// overlap (a search holding several unresolved paths), in which case the free spans stay exact,
+/// occupant() names one of the agents, and FreeSpan's neighbours name one of those present.
+/// At most one agent parks on a vertex.
 class PathTable {
 public:
     /// A table for a grid of `cell_count` cells.

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "lnslab/clock.hpp"
+#include "lnslab/initial_solver.hpp"
 #include "lnslab/instance.hpp"
 #include "lnslab/path.hpp"
 #include "lnslab/path_table.hpp"
@@ -15,14 +16,6 @@
 #include "lnslab/status.hpp"
 
 namespace lnslab {
-
-/// What an initial solver did.
-struct InitialSolveStats {
-    bool solved = false;
-    int attempts = 0;           ///< priority orders tried (or repair rounds)
-    double seconds = 0.0;       ///< time spent, by the injected clock
-    PlannerStats planner;       ///< single-agent planner counters
-};
 
 /// Plans `order` one agent at a time against `table` (which receives each path as it is found),
 /// writing paths into `solution`. Agent k of the order gets cost bound `cost_bound(k)`.

@@ -16,11 +16,18 @@ public:
     /// Seeds the generator; equal seeds give equal sequences on every platform.
     explicit Rng(std::uint64_t seed = 0);
 
+    /// A seed for an independent stream `stream` derived from `seed` (e.g. one for the initial
+    /// solver and one for the LNS loop, so either can be replayed alone).
+    static std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
+
     /// The next raw 64-bit value.
     std::uint64_t next_u64();
 
     /// Uniform integer in [0, bound); `bound` must be positive. Unbiased (Lemire's method).
     std::uint32_t below(std::uint32_t bound);
+
+    /// Uniform integer in [0, bound) for 64-bit bounds; `bound` must be positive.
+    std::uint64_t below64(std::uint64_t bound);
 
     /// Uniform integer in [low, high] (inclusive); requires low <= high.
     int between(int low, int high);

@@ -47,7 +47,8 @@ public:
 private:
     struct Node {
         std::int32_t vertex;
-        std::int32_t span_last;  // identifies the free span of `vertex` this state lies in
+        std::int32_t span_last;    // identifies the free span of `vertex` this state lies in
+        std::int32_t span_ender;   // agent that occupies `vertex` right after the span
         std::int32_t arrival;
         std::int32_t parent;
         std::int32_t next_at_vertex;  // chain of states sharing a vertex
@@ -67,7 +68,7 @@ private:
         }
     };
 
-    void generate(int vertex, int span_last, int arrival, int parent, int f);
+    void generate(const FreeSpan& span, int vertex, int arrival, int parent, int f);
     void build_path(int goal_node, Path& path) const;
 
     const Instance& instance_;

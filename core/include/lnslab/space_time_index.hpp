@@ -30,8 +30,8 @@ public:
     /// Stores `agent` at (v, t), replacing any previous value.
     void insert(int v, int t, int agent);
 
-    /// Removes (v, t) if present.
-    void erase(int v, int t);
+    /// Removes (v, t) if it holds `agent` (a key overwritten by another agent stays).
+    void erase(int v, int t, int agent);
 
     /// Removes everything, keeping the capacity.
     void clear();

@@ -1,0 +1,18 @@
+# lnslab-bench: Google Benchmark microbenchmarks of one LNS iteration (PP vs PBS), SIPP, selection
+# and distance tables on the paper's maps. `make bench` runs it and writes JSON and a markdown table.
+find_package(benchmark REQUIRED)
+
+add_executable(lnslab-bench
+  bench_main.cpp
+  bench_scenes.cpp
+  distance_bench.cpp
+  iteration_bench.cpp
+  selection_bench.cpp
+  sipp_bench.cpp
+)
+target_link_libraries(lnslab-bench PRIVATE lnslab_core lnslab_warnings benchmark::benchmark)
+target_compile_definitions(lnslab-bench PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}"
+                                                LNSLAB_PROJECT_MAPS="${CMAKE_SOURCE_DIR}/maps")
+
+# A smoke pass in every test run so the benchmarks cannot rot: bundled scenes only, tiny budgets.
+add_test(NAME bench_smoke COMMAND lnslab-bench --benchmark_filter=lnslab- --benchmark_min_time=0.001)

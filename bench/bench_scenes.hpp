@@ -1,0 +1,26 @@
+#pragma once
+// Scenes for the benchmarks: lnslab::benchmark_scenes() from $LNSLAB_MAPS (default
+// ../shared/maps) when present, plus the bundled scenes from the project's maps/, each loaded
+// once with an initial solution built outside any timed region.
+
+#include <string>
+#include <vector>
+
+#include "lnslab/instance.hpp"
+#include "lnslab/path.hpp"
+#include "lnslab/scenes.hpp"
+
+namespace lnslab::bench {
+
+/// A scene ready to benchmark.
+struct LoadedScene {
+    std::string label;  ///< "<map>/<agents>"
+    Instance instance;
+    Solution initial;   ///< empty when no initial solver succeeded
+    std::string error;  ///< why `initial` is empty (or the instance failed to load)
+};
+
+/// Every scene whose files exist, loaded (the paper's scenes first, then the bundled ones).
+const std::vector<LoadedScene>& loaded_scenes();
+
+}  // namespace lnslab::bench

@@ -1,0 +1,19 @@
+#pragma once
+// The benchmark families; each registers one benchmark per scene (and per variant).
+
+#include <vector>
+
+#include "bench_scenes.hpp"
+
+namespace lnslab::bench {
+
+/// lns_iteration/<scene>/<pp|pbs>/<strategy>/<M>: one LNS iteration from the initial solution.
+void register_iteration_benchmarks(const std::vector<LoadedScene>& scenes);
+/// sipp/<scene>: replanning one agent's path with SIPP against all others.
+void register_sipp_benchmarks(const std::vector<LoadedScene>& scenes);
+/// select/<scene>/<strategy>/8: neighborhood selection alone.
+void register_selection_benchmarks(const std::vector<LoadedScene>& scenes);
+/// distance_table/<scene>: the BFS distance table of one agent.
+void register_distance_benchmarks(const std::vector<LoadedScene>& scenes);
+
+}  // namespace lnslab::bench

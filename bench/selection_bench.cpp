@@ -1,0 +1,50 @@
+// Neighborhood selection alone, on the scene's initial solution.
+
+#include <benchmark/benchmark.h>
+
+#include "lnslab/neighborhood/strategy.hpp"
+#include "lnslab/path_table.hpp"
+#include "registrations.hpp"
+
+namespace lnslab::bench {
+namespace {
+
+void select_neighborhood(benchmark::State& state, const LoadedScene* scene, StrategyKind kind) {
+    if (scene->initial.empty()) {
+        state.SkipWithError(scene->error.c_str());
+        return;
+    }
+    const Instance& instance = scene->instance;
+    PathTable table(instance.grid().cell_count());
+    std::vector<int> delays;
+    std::int64_t total = 0;
+    for (int i = 0; i < instance.agent_count(); ++i) {
+        table.insert(i, scene->initial[static_cast<std::size_t>(i)]);
+        delays.push_back(path_cost(scene->initial[static_cast<std::size_t>(i)]) - instance.shortest_cost(i));
+        total += delays.back();
+    }
+    const SearchView view{instance, scene->initial, table, delays, total, 0};
+    auto strategy = make_strategy(kind, instance);
+    Rng rng(1);
+    std::vector<int> agents;
+    std::int64_t chosen = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(strategy->select(view, 8, rng, agents));
+        chosen += static_cast<std::int64_t>(agents.size());
+    }
+    state.counters["agents"] = static_cast<double>(chosen) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+}
+
+}  // namespace
+
+void register_selection_benchmarks(const std::vector<LoadedScene>& scenes) {
+    for (const LoadedScene& scene : scenes) {
+        for (const StrategyKind kind : {StrategyKind::kRandomWalk, StrategyKind::kRandomWalkProb, StrategyKind::kIntersection,
+                                        StrategyKind::kRandom, StrategyKind::kAdaptive}) {
+            const std::string name = "select/" + scene.label + "/" + std::string(strategy_name(kind)) + "/8";
+            benchmark::RegisterBenchmark(name.c_str(), select_neighborhood, &scene, kind)->Unit(benchmark::kMicrosecond);
+        }
+    }
+}
+
+}  // namespace lnslab::bench

@@ -1,0 +1,40 @@
+#pragma once
+/// @file initial_solver.hpp
+/// The initial solvers that give LNS its first solution, behind one entry point.
+
+#include <optional>
+#include <string_view>
+
+#include "lnslab/clock.hpp"
+#include "lnslab/instance.hpp"
+#include "lnslab/path.hpp"
+#include "lnslab/rng.hpp"
+#include "lnslab/sipp.hpp"
+#include "lnslab/status.hpp"
+
+namespace lnslab {
+
+/// What an initial solver did.
+struct InitialSolveStats {
+    bool solved = false;
+    int attempts = 0;      ///< priority orders tried (PP) or repair rounds
+    double seconds = 0.0;  ///< time spent, by the injected clock
+    PlannerStats planner;  ///< single-agent planner counters
+};
+
+/// The initial solvers lnslab offers.
+enum class InitialSolverKind { kPrioritized };
+
+/// Command-line name of an initial solver: pp.
+std::string_view initial_solver_name(InitialSolverKind kind);
+
+/// The initial solver with command-line name `name`, if any.
+std::optional<InitialSolverKind> parse_initial_solver(std::string_view name);
+
+/// Finds a solution for `instance` with solver `kind` before `deadline`, drawing randomness from
+/// `rng`. On success `solution` holds one trimmed path per agent; on failure it is empty and the
+/// status says why.
+Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng, const Deadline& deadline,
+                     Solution& solution, InitialSolveStats& stats);
+
+}  // namespace lnslab

@@ -1,0 +1,171 @@
+#pragma once
+/// @file lns.hpp
+/// The anytime MAPF-LNS loop (Li et al. 2021; the paper's unified setting): repeatedly select a
+/// neighborhood, remove its paths, replan them against everyone else, keep the result if it is
+/// better, and record the delay-versus-time curve. One call of iterate() is one iteration, so a
+/// front end can drive the search step by step and log or draw between steps.
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "lnslab/clock.hpp"
+#include "lnslab/instance.hpp"
+#include "lnslab/metrics.hpp"
+#include "lnslab/neighborhood/strategy.hpp"
+#include "lnslab/path.hpp"
+#include "lnslab/path_table.hpp"
+#include "lnslab/pbs_replanner.hpp"
+#include "lnslab/replanner.hpp"
+#include "lnslab/rng.hpp"
+#include "lnslab/status.hpp"
+
+namespace lnslab {
+
+/// When a replanned neighborhood replaces the old paths.
+enum class Acceptance {
+    kStrict,        ///< new sum of costs < old (MAPF-LNS, the paper's code)
+    kNonWorsening,  ///< new sum of costs <= old (MAPF-LNS2)
+};
+
+/// Which clock the time limit counts.
+enum class BudgetClock {
+    kCore,  ///< selection plus replanning of every iteration (the paper's scheme)
+    kWall,  ///< elapsed time since the LNS started
+};
+
+/// The replan solvers.
+enum class ReplannerKind {
+    kPrioritized,  ///< PP: random order, SIPP one agent after another
+    kPbs,          ///< Priority-Based Search over the neighborhood
+};
+
+/// Settings of one LNS run.
+struct LnsOptions {
+    StrategyKind strategy = StrategyKind::kRandomWalk;
+    StrategyOptions strategy_options;
+    ReplannerKind replanner = ReplannerKind::kPrioritized;
+    PbsOptions pbs;  ///< limits of each PBS call
+    int neighborhood_size = 8;
+    Acceptance acceptance = Acceptance::kStrict;
+    double time_limit = std::numeric_limits<double>::infinity();  ///< seconds on `budget_clock`
+    BudgetClock budget_clock = BudgetClock::kCore;
+    std::int64_t max_iterations = -1;  ///< negative: no limit
+    std::uint64_t seed = 0;            ///< seeds the LNS's own random stream
+};
+
+/// What one iteration did.
+struct IterationRecord {
+    std::int64_t index = 0;            ///< 1-based
+    double core_time = 0.0;            ///< total core seconds after this iteration
+    double wall_time = 0.0;            ///< total wall seconds after this iteration
+    std::string_view strategy;         ///< heuristic that chose the neighborhood
+    int neighborhood_size = 0;         ///< agents replanned; 0 when selection found none
+    std::int64_t old_sum_of_costs = 0; ///< of the whole solution before the iteration
+    std::int64_t new_sum_of_costs = 0; ///< of the whole solution after it
+    bool accepted = false;
+    double selection_us = 0.0;         ///< microseconds choosing the neighborhood
+    double replan_us = 0.0;            ///< microseconds removing, replanning and reinserting
+};
+
+/// Why the search ended.
+enum class StopReason { kRunning, kTimeLimit, kIterationLimit, kOptimal };
+
+/// An anytime LNS search over one instance.
+class Lns {
+public:
+    /// Starts a search from `initial` (one valid trimmed path per agent). `instance` and `clock`
+    /// are kept by reference. Fails on bad options (neighborhood size < 1, negative time limit) or
+    /// a solution of the wrong size.
+    static Result<std::unique_ptr<Lns>> create(const Instance& instance, Solution initial, const LnsOptions& options,
+                                               const Clock& clock);
+
+    Lns(const Lns&) = delete;
+    Lns& operator=(const Lns&) = delete;
+
+    /// Runs one iteration and returns true, or returns false without doing anything once the
+    /// search has stopped.
+    bool iterate();
+
+    /// Replaces the paths of `agents` by theirs in `source`, e.g. to put back an earlier state
+    /// (benchmarks measure every iteration from the same solution). The result must be a valid
+    /// solution. Not an iteration; the curve is left alone.
+    void restore_paths(std::span<const int> agents, const Solution& source);
+
+    /// Why the search stopped, or kRunning.
+    StopReason stop_reason() const;
+    /// True once the search has stopped.
+    bool finished() const { return stop_reason() != StopReason::kRunning; }
+
+    /// The current solution.
+    const Solution& solution() const { return solution_; }
+    /// Current sum of costs.
+    std::int64_t sum_of_costs() const { return sum_of_costs_; }
+    /// Current sum of delays.
+    std::int64_t delay() const { return sum_of_costs_ - instance_.sum_of_distances(); }
+    /// Delay of the initial solution.
+    std::int64_t initial_delay() const { return curve_.front().delay; }
+    /// Current delay of each agent.
+    std::span<const int> agent_delays() const { return delays_; }
+    /// Agents of the last neighborhood (empty when its selection failed).
+    std::span<const int> last_neighborhood() const { return neighborhood_; }
+    /// The record of the last iteration (index 0 before the first).
+    const IterationRecord& last_iteration() const { return last_; }
+
+    /// Iterations done.
+    std::int64_t iterations() const { return last_.index; }
+    /// Iterations whose neighborhood was accepted.
+    std::int64_t accepted_iterations() const { return accepted_; }
+    /// Iterations whose selection found no neighborhood.
+    std::int64_t failed_selections() const { return failed_selections_; }
+    /// Core seconds so far.
+    double core_time() const { return core_time_; }
+    /// Wall seconds since the search started.
+    double wall_time() const { return clock_.now_seconds() - wall_start_; }
+    /// Delay-versus-time points: the initial solution at time 0, then every improvement.
+    const std::vector<CurvePoint>& curve() const { return curve_; }
+    /// Area under the delay curve over core time, up to the time limit when the core-time limit
+    /// ended the run and up to the core time spent otherwise.
+    double area_under_curve() const;
+
+    /// The options in force.
+    const LnsOptions& options() const { return options_; }
+    /// Single-agent planner counters.
+    const PlannerStats& planner_stats() const { return replanner_->planner_stats(); }
+
+private:
+    Lns(const Instance& instance, Solution initial, const LnsOptions& options, const Clock& clock);
+
+    double budget_used() const { return options_.budget_clock == BudgetClock::kCore ? core_time_ : wall_time(); }
+    void commit(std::int64_t old_cost);
+
+    const Instance& instance_;
+    const Clock& clock_;
+    LnsOptions options_;
+    Rng rng_;
+    std::unique_ptr<NeighborhoodStrategy> strategy_;
+    std::unique_ptr<Replanner> replanner_;
+    PathTable table_;
+    Solution solution_;
+    std::vector<int> delays_;
+    std::int64_t sum_of_costs_ = 0;
+    std::uint64_t version_ = 0;
+    std::vector<int> neighborhood_;
+    std::vector<Path> new_paths_;  // scratch, swapped with the solution's paths on acceptance
+    IterationRecord last_;
+    std::int64_t accepted_ = 0;
+    std::int64_t failed_selections_ = 0;
+    double core_time_ = 0.0;
+    double wall_start_ = 0.0;
+    std::vector<CurvePoint> curve_;
+};
+
+/// Command-line name of an acceptance rule: strict, non-worsening.
+std::string_view acceptance_name(Acceptance acceptance);
+
+/// Command-line name of a replan solver: pp, pbs.
+std::string_view replanner_name(ReplannerKind kind);
+
+}  // namespace lnslab

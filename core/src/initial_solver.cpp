@@ -1,0 +1,36 @@
+#include "lnslab/initial_solver.hpp"
+
+#include "lnslab/prioritized_planning.hpp"
+
+namespace lnslab {
+namespace {
+
+constexpr std::pair<InitialSolverKind, std::string_view> kNames[] = {
+    {InitialSolverKind::kPrioritized, "pp"},
+};
+
+}  // namespace
+
+std::string_view initial_solver_name(InitialSolverKind kind) {
+    for (const auto& [k, name] : kNames) {
+        if (k == kind) return name;
+    }
+    return "unknown";
+}
+
+std::optional<InitialSolverKind> parse_initial_solver(std::string_view name) {
+    for (const auto& [k, n] : kNames) {
+        if (n == name) return k;
+    }
+    return std::nullopt;
+}
+
+Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng, const Deadline& deadline,
+                     Solution& solution, InitialSolveStats& stats) {
+    switch (kind) {
+        case InitialSolverKind::kPrioritized: return solve_prioritized(instance, rng, deadline, solution, stats);
+    }
+    return Status::error("unknown initial solver");
+}
+
+}  // namespace lnslab

@@ -1,0 +1,35 @@
+#include "lnslab/neighborhood/adaptive.hpp"
+
+#include "lnslab/neighborhood/intersection.hpp"
+#include "lnslab/neighborhood/random_agents.hpp"
+#include "lnslab/neighborhood/random_walk.hpp"
+
+namespace lnslab {
+
+AdaptiveStrategy::AdaptiveStrategy(const Instance& instance, double reaction, double decay)
+    : arms_{std::make_unique<RandomWalkStrategy>(instance), std::make_unique<IntersectionStrategy>(instance),
+            std::make_unique<RandomAgentsStrategy>(instance)},
+      reaction_(reaction),
+      decay_(decay) {}
+
+bool AdaptiveStrategy::select(const SearchView& view, int size, Rng& rng, std::vector<int>& agents) {
+    double sum = 0.0;
+    for (const double w : weights_) sum += w;
+    const double r = rng.unit_real() * sum;
+    chosen_ = 0;
+    for (double threshold = weights_[0]; threshold < r && chosen_ + 1 < kArms;) threshold += weights_[++chosen_];
+    return arms_[static_cast<std::size_t>(chosen_)]->select(view, size, rng, agents);
+}
+
+std::string_view AdaptiveStrategy::last_choice() const { return arms_[static_cast<std::size_t>(chosen_)]->last_choice(); }
+
+void AdaptiveStrategy::observe(std::int64_t improvement, int neighborhood_size) {
+    double& w = weights_[static_cast<std::size_t>(chosen_)];
+    if (improvement > 0 && neighborhood_size > 0) {
+        w = reaction_ * static_cast<double>(improvement) / neighborhood_size + (1.0 - reaction_) * w;
+    } else {
+        w = (1.0 - decay_) * w;
+    }
+}
+
+}  // namespace lnslab

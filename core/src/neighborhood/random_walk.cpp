@@ -1,0 +1,52 @@
+#include "lnslab/neighborhood/random_walk.hpp"
+
+#include "lnslab/neighborhood/shortcut_walk.hpp"
+
+namespace lnslab {
+
+RandomWalkStrategy::RandomWalkStrategy(const Instance& instance)
+    : tabu_(static_cast<std::size_t>(instance.agent_count()), 0), collected_(instance.agent_count()) {}
+
+int RandomWalkStrategy::most_delayed_untried(const SearchView& view) const {
+    int best = -1;
+    int best_delay = 0;
+    for (int i = 0; i < static_cast<int>(view.delays.size()); ++i) {
+        if (!tabu_[static_cast<std::size_t>(i)] && view.delays[static_cast<std::size_t>(i)] > best_delay) {
+            best = i;
+            best_delay = view.delays[static_cast<std::size_t>(i)];
+        }
+    }
+    return best;
+}
+
+bool RandomWalkStrategy::select(const SearchView& view, int size, Rng& rng, std::vector<int>& agents) {
+    agents.clear();
+    last_start_ = -1;
+    int start = most_delayed_untried(view);
+    if (start < 0) {
+        // Every delayed agent has been tried (or none is delayed): start over.
+        std::fill(tabu_.begin(), tabu_.end(), 0);
+        start = most_delayed_untried(view);
+        if (start < 0) return false;  // no agent is delayed: nothing to improve
+    }
+    last_start_ = start;
+    tabu_[static_cast<std::size_t>(start)] = 1;
+    if (most_delayed_untried(view) < 0) std::fill(tabu_.begin(), tabu_.end(), 0);
+
+    collected_.clear();
+    collected_.insert(start);
+    int agent = start;
+    for (int walk = 0; walk < kMaxWalks && collected_.size() < size; ++walk) {
+        const Path& path = view.solution[static_cast<std::size_t>(agent)];
+        const int cost = static_cast<int>(path.size()) - 1;
+        const int t = static_cast<int>(rng.below(static_cast<std::uint32_t>(path.size())));
+        walk_and_collect(view, agent, t, cost, size, rng, collected_);
+        const std::span<const int> members = collected_.members();
+        agent = members[rng.below(static_cast<std::uint32_t>(members.size()))];
+    }
+    if (collected_.size() < 2) return false;
+    agents.assign(collected_.members().begin(), collected_.members().end());
+    return true;
+}
+
+}  // namespace lnslab

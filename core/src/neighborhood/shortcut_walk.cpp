@@ -1,0 +1,37 @@
+#include "lnslab/neighborhood/shortcut_walk.hpp"
+
+namespace lnslab {
+
+void walk_and_collect(const SearchView& view, int agent, int start_time, int cost_bound, int size, Rng& rng,
+                      AgentSet& collected) {
+    const Grid& grid = view.instance.grid();
+    const DistanceRow h = view.instance.distances_to_goal(agent);
+    const Path& path = view.solution[static_cast<std::size_t>(agent)];
+    int here = path[static_cast<std::size_t>(start_time)];
+    for (int t = start_time; t < cost_bound; ++t) {
+        int candidates[5];
+        int count = 0;
+        for (const int v : grid.neighbors(here)) candidates[count++] = v;
+        candidates[count++] = here;
+        int next = kNoVertex;
+        while (count > 0) {
+            const int pick = static_cast<int>(rng.below(static_cast<std::uint32_t>(count)));
+            if (t + 1 + h[candidates[pick]] < cost_bound) {
+                next = candidates[pick];
+                break;
+            }
+            candidates[pick] = candidates[--count];  // drop it and draw again
+        }
+        if (next == kNoVertex) return;
+        // Whoever this move would collide with: at `next` at t+1 (moving or parked), or swapping.
+        if (const int other = view.table.occupant(next, t + 1); other != kNoAgent) collected.insert(other);
+        if (next != here) {
+            const int mover = view.table.occupant(next, t);
+            if (mover != kNoAgent && view.table.occupant(here, t + 1) == mover) collected.insert(mover);
+        }
+        here = next;
+        if (collected.size() >= size) return;
+    }
+}
+
+}  // namespace lnslab

@@ -1,0 +1,23 @@
+#include "progress_line.hpp"
+
+#include <cstdio>
+#include <unistd.h>
+
+namespace lnslab::native {
+
+ProgressLine::ProgressLine() : enabled_(isatty(STDERR_FILENO) != 0) {}
+
+void ProgressLine::update(double now, const std::string& text) {
+    if (!enabled_ || now - last_ < kInterval) return;
+    last_ = now;
+    std::fprintf(stderr, "\r%-78s", text.c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+}
+
+void ProgressLine::finish() {
+    if (drawn_) std::fputs("\n", stderr);
+    drawn_ = false;
+}
+
+}  // namespace lnslab::native

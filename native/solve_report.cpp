@@ -1,0 +1,127 @@
+#include "solve_report.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace lnslab::native {
+namespace {
+
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+std::string hex(std::uint64_t value) {
+    char buffer[17];
+    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+    return buffer;
+}
+
+const char* stop_reason_name(StopReason reason) {
+    switch (reason) {
+        case StopReason::kRunning: return "running";
+        case StopReason::kTimeLimit: return "time limit";
+        case StopReason::kIterationLimit: return "iteration limit";
+        case StopReason::kOptimal: return "optimal";
+    }
+    return "unknown";
+}
+
+double per_second(std::int64_t count, double seconds) { return seconds > 0.0 ? static_cast<double>(count) / seconds : 0.0; }
+
+}  // namespace
+
+void print_summary(const SolveReport& r) {
+    const SolveOptions& o = r.options;
+    const Grid& grid = r.instance.grid();
+    std::printf("instance        %s / %s, %d agents (%dx%d map, %d free cells)\n", file_name(o.map_path).c_str(),
+                file_name(o.scenario_path).c_str(), r.instance.agent_count(), grid.width(), grid.height(),
+                grid.free_cell_count());
+    std::printf("seed            %llu\n", static_cast<unsigned long long>(o.seed));
+    std::printf("sum of dists    %lld\n", static_cast<long long>(r.instance.sum_of_distances()));
+    if (!r.initial_status.is_ok()) {
+        std::printf("initial (%s)    failed after %.3f s: %s\n", o.init.c_str(), r.initial.seconds,
+                    r.initial_status.message().c_str());
+        return;
+    }
+    const std::int64_t initial_delay = r.initial_sum_of_costs - r.instance.sum_of_distances();
+    std::printf("initial (%s)    delay %lld in %.3f s (%d priority order%s, %.1f us per agent planned)\n", o.init.c_str(),
+                static_cast<long long>(initial_delay), r.initial.seconds, r.initial.attempts,
+                r.initial.attempts == 1 ? "" : "s",
+                1e6 * r.initial.seconds / static_cast<double>(std::max<std::int64_t>(1, r.initial.planner.calls)));
+    if (r.lns != nullptr) {
+        const Lns& lns = *r.lns;
+        std::printf("lns             %s, M=%d, %s, %s; stopped by %s\n", o.strategy.c_str(), o.neighborhood_size,
+                    o.replan.c_str(), o.accept.c_str(), stop_reason_name(lns.stop_reason()));
+        std::printf("iterations      %lld in %.2f s core (%.2f s wall): %.1f per second, %lld accepted\n",
+                    static_cast<long long>(lns.iterations()), lns.core_time(), lns.wall_time(),
+                    per_second(lns.iterations(), lns.core_time()), static_cast<long long>(lns.accepted_iterations()));
+        std::printf("auc             %.1f (%.2f x 1e4)\n", lns.area_under_curve(), lns.area_under_curve() / 1e4);
+    }
+    const std::int64_t soc = sum_of_costs(*r.solution);
+    std::printf("final           sum of costs %lld, delay %lld\n", static_cast<long long>(soc),
+                static_cast<long long>(soc - r.instance.sum_of_distances()));
+    std::printf("valid           %s\n", r.violation == nullptr ? "not checked"
+                                        : r.violation->ok()     ? "yes"
+                                                                : r.violation->message.c_str());
+}
+
+nlohmann::ordered_json result_json(const SolveReport& r) {
+    using json = nlohmann::ordered_json;
+    const SolveOptions& o = r.options;
+    json j;
+    j["map"] = o.map_path;
+    j["scen"] = o.scenario_path;
+    j["agents"] = r.instance.agent_count();
+    j["seed"] = o.seed;
+    j["sum_of_distances"] = r.instance.sum_of_distances();
+    const bool solved = r.initial_status.is_ok();
+    json init;
+    init["solver"] = o.init;
+    init["solved"] = solved;
+    init["sum_of_costs"] = solved ? json(r.initial_sum_of_costs) : json(nullptr);
+    init["delay"] = solved ? json(r.initial_sum_of_costs - r.instance.sum_of_distances()) : json(nullptr);
+    init["time_s"] = r.initial.seconds;
+    init["attempts"] = r.initial.attempts;
+    init["planner_calls"] = r.initial.planner.calls;
+    init["planner_expansions"] = r.initial.planner.expansions;
+    if (!solved) init["error"] = r.initial_status.message();
+    j["initial"] = init;
+    if (r.lns != nullptr) {
+        const Lns& lns = *r.lns;
+        json settings;
+        settings["strategy"] = o.strategy;
+        settings["neighborhood_size"] = o.neighborhood_size;
+        settings["replan"] = o.replan;
+        settings["accept"] = o.accept;
+        settings["clock"] = o.clock;
+        settings["time_limit_s"] = std::isfinite(lns.options().time_limit) ? json(lns.options().time_limit) : json(nullptr);
+        settings["max_iterations"] = o.max_iterations >= 0 ? json(o.max_iterations) : json(nullptr);
+        settings["stop_reason"] = stop_reason_name(lns.stop_reason());
+        j["lns"] = settings;
+    }
+    if (r.solution != nullptr) {
+        const std::int64_t soc = sum_of_costs(*r.solution);
+        j["final"] = {{"sum_of_costs", soc}, {"delay", soc - r.instance.sum_of_distances()}};
+    }
+    if (r.lns != nullptr) {
+        const Lns& lns = *r.lns;
+        j["iterations"] = lns.iterations();
+        j["accepted_iterations"] = lns.accepted_iterations();
+        j["failed_selections"] = lns.failed_selections();
+        j["iterations_per_second"] = per_second(lns.iterations(), lns.core_time());
+        j["auc"] = lns.area_under_curve();
+        j["auc_1e4"] = lns.area_under_curve() / 1e4;
+        j["core_time_s"] = lns.core_time();
+        j["wall_time_s"] = lns.wall_time();
+        json curve = json::array();
+        for (const CurvePoint& p : lns.curve()) {
+            curve.push_back({{"core_time_s", p.core_time}, {"wall_time_s", p.wall_time}, {"iteration", p.iteration},
+                             {"delay", p.delay}});
+        }
+        j["curve"] = curve;
+    }
+    j["valid"] = r.violation != nullptr ? json(r.violation->ok()) : json(nullptr);
+    if (r.violation != nullptr && !r.violation->ok()) j["validation_error"] = r.violation->message;
+    if (r.solution != nullptr) j["solution_hash"] = hex(solution_hash(*r.solution));
+    return j;
+}
+
+}  // namespace lnslab::native

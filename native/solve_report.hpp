@@ -1,0 +1,33 @@
+#pragma once
+// What `lnslab solve` reports: the summary on stdout and the result JSON (schema in README.md).
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "lnslab/instance.hpp"
+#include "lnslab/lns.hpp"
+#include "lnslab/initial_solver.hpp"
+#include "lnslab/validator.hpp"
+#include "solve_command.hpp"
+
+namespace lnslab::native {
+
+/// Everything one solve run produced.
+struct SolveReport {
+    const SolveOptions& options;
+    const Instance& instance;
+    const InitialSolveStats& initial;
+    const Status& initial_status;
+    std::int64_t initial_sum_of_costs = -1;
+    const Lns* lns = nullptr;          ///< null when no LNS ran
+    const Solution* solution = nullptr;  ///< final solution, null when none
+    const Violation* violation = nullptr;  ///< null when not validated
+};
+
+/// Prints the one-screen summary.
+void print_summary(const SolveReport& report);
+
+/// The result document.
+nlohmann::ordered_json result_json(const SolveReport& report);
+
+}  // namespace lnslab::native

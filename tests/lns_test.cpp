@@ -1,0 +1,163 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "lnslab/lns.hpp"
+#include "lnslab/validator.hpp"
+#include "lns_fixture.hpp"
+
+namespace lnslab {
+namespace {
+
+class SteadyTestClock final : public Clock {
+public:
+    double now_seconds() const override {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    }
+};
+
+constexpr StrategyKind kAllStrategies[] = {StrategyKind::kRandomWalk, StrategyKind::kRandomWalkProb,
+                                          StrategyKind::kIntersection, StrategyKind::kRandom, StrategyKind::kAdaptive};
+
+std::unique_ptr<Lns> make_lns(const testing::SolvedInstance& fixture, LnsOptions options, const Clock& clock) {
+    Result<std::unique_ptr<Lns>> r = Lns::create(fixture.instance, fixture.solution, options, clock);
+    EXPECT_TRUE(r.is_ok()) << r.message();
+    return std::move(r).value();
+}
+
+TEST(Lns, DelayNeverIncreasesAndEveryAcceptedSolutionIsValid) {
+    const testing::SolvedInstance fixture = testing::solved_random_instance(16, 10.0, 60, 21);
+    ManualClock clock;
+    for (const StrategyKind kind : kAllStrategies) {
+        for (const Acceptance acceptance : {Acceptance::kStrict, Acceptance::kNonWorsening}) {
+            LnsOptions options;
+            options.strategy = kind;
+            options.acceptance = acceptance;
+            options.neighborhood_size = 6;
+            options.max_iterations = 150;
+            options.seed = 3;
+            auto lns = make_lns(fixture, options, clock);
+            std::int64_t previous = lns->delay();
+            while (lns->iterate()) {
+                const IterationRecord& r = lns->last_iteration();
+                ASSERT_LE(lns->delay(), previous) << strategy_name(kind);
+                if (acceptance == Acceptance::kStrict && r.accepted) {
+                    ASSERT_LT(lns->delay(), previous);
+                }
+                ASSERT_EQ(r.new_sum_of_costs, lns->sum_of_costs());
+                ASSERT_EQ(sum_of_costs(lns->solution()), lns->sum_of_costs());
+                if (r.accepted) {
+                    const Violation v = validate_solution(fixture.instance, lns->solution());
+                    ASSERT_TRUE(v.ok()) << strategy_name(kind) << " iteration " << r.index << ": " << v.message;
+                }
+                previous = lns->delay();
+            }
+            EXPECT_EQ(lns->iterations(), 150);
+            EXPECT_LT(lns->delay(), lns->initial_delay()) << strategy_name(kind) << " made no progress";
+            EXPECT_EQ(lns->stop_reason(), StopReason::kIterationLimit);
+        }
+    }
+}
+
+TEST(Lns, SameSeedSameSolutionAndTheIterationLimitIsExact) {
+    const testing::SolvedInstance fixture = testing::solved_random_instance(20, 10.0, 90, 4);
+    ManualClock clock;
+    for (const StrategyKind kind : kAllStrategies) {
+        LnsOptions options;
+        options.strategy = kind;
+        options.max_iterations = 77;
+        options.seed = 11;
+        auto a = make_lns(fixture, options, clock);
+        auto b = make_lns(fixture, options, clock);
+        while (a->iterate()) {
+        }
+        while (b->iterate()) {
+        }
+        EXPECT_EQ(a->iterations(), 77);
+        EXPECT_EQ(solution_hash(a->solution()), solution_hash(b->solution())) << strategy_name(kind);
+        options.seed = 12;
+        auto c = make_lns(fixture, options, clock);
+        while (c->iterate()) {
+        }
+        EXPECT_NE(solution_hash(a->solution()), solution_hash(c->solution())) << strategy_name(kind);
+    }
+}
+
+TEST(Lns, CurveStartsAtTheInitialDelayAndRecordsEachImprovement) {
+    const testing::SolvedInstance fixture = testing::solved_random_instance(16, 10.0, 60, 21);
+    ManualClock clock;
+    LnsOptions options;
+    options.max_iterations = 100;
+    auto lns = make_lns(fixture, options, clock);
+    std::int64_t improvements = 0;
+    while (lns->iterate()) {
+        clock.advance(0.01);  // each iteration "takes" 10 ms of wall time, none of core time
+        improvements += lns->last_iteration().new_sum_of_costs < lns->last_iteration().old_sum_of_costs;
+    }
+    const auto& curve = lns->curve();
+    ASSERT_EQ(static_cast<std::int64_t>(curve.size()), improvements + 1);
+    EXPECT_EQ(curve.front().delay, lns->initial_delay());
+    EXPECT_EQ(curve.front().core_time, 0.0);
+    EXPECT_EQ(curve.back().delay, lns->delay());
+    for (std::size_t i = 1; i < curve.size(); ++i) {
+        EXPECT_LT(curve[i].delay, curve[i - 1].delay);
+        EXPECT_GT(curve[i].iteration, curve[i - 1].iteration);
+        EXPECT_GE(curve[i].wall_time, curve[i - 1].wall_time);
+    }
+}
+
+TEST(Lns, NeighborhoodOfAllAgentsWhenMIsLarge) {
+    const testing::SolvedInstance fixture = testing::solved_random_instance(12, 0.0, 10, 5);
+    ManualClock clock;
+    LnsOptions options;
+    options.neighborhood_size = 10;
+    options.max_iterations = 5;
+    auto lns = make_lns(fixture, options, clock);
+    while (lns->iterate()) EXPECT_EQ(lns->last_iteration().strategy, "all agents");
+    EXPECT_TRUE(validate_solution(fixture.instance, lns->solution()).ok());
+}
+
+TEST(Lns, TimeLimitIsRoughlyKept) {
+    // A sanity check, not a timing test: the loop stops soon after the core-time budget.
+    const testing::SolvedInstance fixture = testing::solved_random_instance(24, 10.0, 150, 8);
+    SteadyTestClock clock;
+    LnsOptions options;
+    options.time_limit = 0.3;
+    options.strategy = StrategyKind::kRandomWalkProb;
+    auto lns = make_lns(fixture, options, clock);
+    double longest = 0.0;
+    double previous = 0.0;
+    while (lns->iterate()) {
+        longest = std::max(longest, lns->core_time() - previous);
+        previous = lns->core_time();
+    }
+    EXPECT_EQ(lns->stop_reason(), StopReason::kTimeLimit);
+    EXPECT_GE(lns->core_time(), 0.3);
+    EXPECT_LE(lns->core_time(), 0.3 * 1.05 + longest);
+    EXPECT_NEAR(lns->area_under_curve(), area_under_curve(lns->curve(), 0.3), 1e-9);
+}
+
+TEST(Lns, StopsAtOnceWhenTheSolutionIsOptimal) {
+    const testing::SolvedInstance lone = testing::solved_random_instance(8, 0.0, 1, 2);
+    ManualClock clock;
+    LnsOptions options;
+    options.max_iterations = 10;
+    auto lns = make_lns(lone, options, clock);
+    EXPECT_EQ(lns->stop_reason(), StopReason::kOptimal);
+    EXPECT_FALSE(lns->iterate());
+}
+
+TEST(Lns, RejectsBadOptions) {
+    const testing::SolvedInstance fixture = testing::solved_random_instance(12, 0.0, 10, 5);
+    ManualClock clock;
+    LnsOptions options;
+    options.neighborhood_size = 0;
+    EXPECT_EQ(Lns::create(fixture.instance, fixture.solution, options, clock).message(),
+              "neighborhood size must be at least 1, got 0");
+    options.neighborhood_size = 4;
+    EXPECT_EQ(Lns::create(fixture.instance, Solution(3), options, clock).message(),
+              "initial solution has 3 paths for 10 agents");
+}
+
+}  // namespace
+}  // namespace lnslab
