@@ -61,6 +61,8 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     cmd.add_option("--agents", o.agents, "Use the first K agents of the scenario")->required()->check(positive());
     cmd.add_option("--seed", o.seed, "Random seed")->capture_default_str();
     cmd.add_option("--init", o.init, "Initial solver")->check(CLI::IsMember({"pp"}))->capture_default_str();
+    cmd.add_option("--init-paths", o.init_paths,
+                   "Start the LNS from this solution (a --paths file) instead of running an initial solver");
     cmd.add_option("--init-time-limit", o.init_time_limit, "Seconds for the initial solver")
         ->check(positive())
         ->capture_default_str();
@@ -119,7 +121,18 @@ int run_solve(const SolveOptions& o) {
     }
     const Instance& instance = *session.instance();
 
-    const Status started = session.start();
+    Status started = Status::ok();
+    if (o.init_paths.empty()) {
+        started = session.start();
+    } else {
+        Result<std::string> text = read_text_file(o.init_paths);
+        if (!text.is_ok()) return fail_input(text.message());
+        Result<Solution> given = parse_paths(text.value(), instance.grid());
+        if (!given.is_ok()) return fail_input(o.init_paths + ": " + given.message());
+        const Violation v = validate_solution(instance, given.value());
+        if (!v.ok()) return fail_input(o.init_paths + ": not a valid solution: " + v.message);
+        started = session.start_from(std::move(given).value());
+    }
     SolveReport report{o, instance, session.initial_stats(), started};
     if (!started.is_ok()) {
         print_summary(report);

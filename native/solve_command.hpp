@@ -17,6 +17,7 @@ struct SolveOptions {
     int agents = 0;
     std::uint64_t seed = 0;
     std::string init = "pp";
+    std::string init_paths;
     double init_time_limit = 10.0;
     std::string strategy = "adaptive";
     int neighborhood_size = 8;

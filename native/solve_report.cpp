@@ -42,10 +42,14 @@ void print_summary(const SolveReport& r) {
         return;
     }
     const std::int64_t initial_delay = r.initial_sum_of_costs - r.instance.sum_of_distances();
-    std::printf("initial (%s)    delay %lld in %.3f s (%d priority order%s, %.1f us per agent planned)\n", o.init.c_str(),
-                static_cast<long long>(initial_delay), r.initial.seconds, r.initial.attempts,
-                r.initial.attempts == 1 ? "" : "s",
-                1e6 * r.initial.seconds / static_cast<double>(std::max<std::int64_t>(1, r.initial.planner.calls)));
+    if (!o.init_paths.empty()) {
+        std::printf("initial         delay %lld, read from %s\n", static_cast<long long>(initial_delay), o.init_paths.c_str());
+    } else {
+        std::printf("initial (%s)    delay %lld in %.3f s (%d attempt%s, %.1f us per agent planned)\n", o.init.c_str(),
+                    static_cast<long long>(initial_delay), r.initial.seconds, r.initial.attempts,
+                    r.initial.attempts == 1 ? "" : "s",
+                    1e6 * r.initial.seconds / static_cast<double>(std::max<std::int64_t>(1, r.initial.planner.calls)));
+    }
     if (r.lns != nullptr) {
         const Lns& lns = *r.lns;
         std::printf("lns             %s, M=%d, %s, %s; stopped by %s\n", o.strategy.c_str(), o.neighborhood_size,
@@ -74,7 +78,8 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
     j["sum_of_distances"] = r.instance.sum_of_distances();
     const bool solved = r.initial_status.is_ok();
     json init;
-    init["solver"] = o.init;
+    init["solver"] = o.init_paths.empty() ? o.init : "file";
+    if (!o.init_paths.empty()) init["paths"] = o.init_paths;
     init["solved"] = solved;
     init["sum_of_costs"] = solved ? json(r.initial_sum_of_costs) : json(nullptr);
     init["delay"] = solved ? json(r.initial_sum_of_costs - r.instance.sum_of_distances()) : json(nullptr);

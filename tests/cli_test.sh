@@ -61,6 +61,15 @@ expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --time-l
   --strategy intersection --neighborhood-size 4 --out "$work/t.json"
 grep -q '"stop_reason": "time limit"' "$work/t.json" || { echo "FAIL: wall time limit"; failures=$((failures + 1)); }
 
+# A saved solution is a valid starting point; a wrong one is refused.
+"$lnslab" solve --map "$map" --scen "$scen" --agents 150 --seed 3 --time-limit 0 --paths "$work/init.txt" >/dev/null
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 150 --init-paths "$work/init.txt" --max-iterations 50 \
+  --out "$work/from.json"
+grep -q '"solver": "file"' "$work/from.json" || { echo "FAIL: --init-paths not reported"; failures=$((failures + 1)); }
+expect 2 "not a valid solution: solution has 150 paths for 149 agents" -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 149 --init-paths "$work/init.txt"
+expect 2 "paths line 1: expected 'Agent 0:'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --init-paths "$scen"
+
 # Usage errors and bad files: one line on stderr, exit code 2.
 expect 2 "--agents is required" -- "$lnslab" solve --map "$map" --scen "$scen"
 expect 2 "cannot read '$work/missing.map'" -- "$lnslab" solve --map "$work/missing.map" --scen "$scen" --agents 5

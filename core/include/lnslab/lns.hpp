@@ -111,6 +111,13 @@ public:
     std::span<const int> agent_delays() const { return delays_; }
     /// Agents of the last neighborhood (empty when its selection failed).
     std::span<const int> last_neighborhood() const { return neighborhood_; }
+    /// The paths the last neighborhood had before its accepted replan, index k for agent
+    /// last_neighborhood()[k] (the teaching view shows old and new side by side). Empty unless the
+    /// last iteration was accepted.
+    std::span<const Path> last_replaced_paths() const {
+        if (!last_.accepted) return {};
+        return {new_paths_.data(), neighborhood_.size()};
+    }
     /// The record of the last iteration (index 0 before the first).
     const IterationRecord& last_iteration() const { return last_; }
 
