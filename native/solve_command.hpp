@@ -24,7 +24,7 @@ struct SolveOptions {
     double time_limit = 60.0;
     bool time_limit_given = false;
     std::int64_t max_iterations = -1;
-    std::string accept = "strict";
+    std::string accept = "non-worsening";
     std::string replan = "pp";
     int pbs_node_limit = 1000;
     double pbs_time_cap = 0.6;

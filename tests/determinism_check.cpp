@@ -14,7 +14,7 @@
 #include "lnslab/validator.hpp"
 
 namespace {
-constexpr unsigned long long kGoldenHash = 0xdd11f8a93c87d5abULL;
+constexpr unsigned long long kGoldenHash = 0x4c12653d91bb3f7cULL;
 }
 
 int main() {

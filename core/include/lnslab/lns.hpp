@@ -49,7 +49,7 @@ struct LnsOptions {
     ReplannerKind replanner = ReplannerKind::kPrioritized;
     PbsOptions pbs;  ///< limits of each PBS call
     int neighborhood_size = 8;
-    Acceptance acceptance = Acceptance::kStrict;
+    Acceptance acceptance = Acceptance::kNonWorsening;  ///< better on every benchmark map (see README)
     double time_limit = std::numeric_limits<double>::infinity();  ///< seconds on `budget_clock`
     BudgetClock budget_clock = BudgetClock::kCore;
     std::int64_t max_iterations = -1;  ///< negative: no limit
