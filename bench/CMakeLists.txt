@@ -11,6 +11,7 @@ add_executable(lnslab-bench
   sipp_bench.cpp
 )
 target_link_libraries(lnslab-bench PRIVATE lnslab_core lnslab_warnings benchmark::benchmark)
+target_include_directories(lnslab-bench PRIVATE ${CMAKE_SOURCE_DIR}/native)  # steady_clock.hpp
 target_compile_definitions(lnslab-bench PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}"
                                                 LNSLAB_PROJECT_MAPS="${CMAKE_SOURCE_DIR}/maps")
 

@@ -1,21 +1,14 @@
 #include "bench_scenes.hpp"
 
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "lnslab/initial_solver.hpp"
+#include "steady_clock.hpp"
 
 namespace lnslab::bench {
 namespace {
-
-class SteadyClock final : public Clock {
-public:
-    double now_seconds() const override {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    }
-};
 
 bool read(const std::string& path, std::string& out) {
     std::ifstream in(path, std::ios::binary);
@@ -42,7 +35,7 @@ bool load(const Scene& scene, const std::string& folder, std::vector<LoadedScene
         return true;
     }
     loaded.instance = std::move(instance).value();
-    SteadyClock clock;
+    native::SteadyClock clock;
     Rng rng(Rng::derive_seed(0, 0));  // the CLI's initial stream for seed 0
     InitialSolveStats stats;
     const Status solved =

@@ -4,20 +4,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 
 #include "lnslab/lns.hpp"
 #include "registrations.hpp"
+#include "steady_clock.hpp"
 
 namespace lnslab::bench {
 namespace {
-
-class SteadyClock final : public Clock {
-public:
-    double now_seconds() const override {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    }
-};
 
 void lns_iteration(benchmark::State& state, const LoadedScene* scene, ReplannerKind replanner, StrategyKind strategy,
                    int size) {
@@ -25,7 +18,7 @@ void lns_iteration(benchmark::State& state, const LoadedScene* scene, ReplannerK
         state.SkipWithError(scene->error.c_str());
         return;
     }
-    SteadyClock clock;
+    native::SteadyClock clock;
     LnsOptions options;
     options.replanner = replanner;
     options.strategy = strategy;

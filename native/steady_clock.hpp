@@ -1,5 +1,5 @@
 #pragma once
-// The native clock injected into the core.
+// The native clock injected into the core (by the CLI, the benchmarks and the tests).
 
 #include <chrono>
 

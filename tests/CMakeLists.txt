@@ -31,6 +31,7 @@ add_executable(lnslab_tests
   test_support.cpp
 )
 target_link_libraries(lnslab_tests PRIVATE lnslab_core lnslab_warnings GTest::gtest_main)
+target_include_directories(lnslab_tests PRIVATE ${CMAKE_SOURCE_DIR}/native)  # steady_clock.hpp
 target_compile_definitions(lnslab_tests PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}")
 gtest_discover_tests(lnslab_tests DISCOVERY_TIMEOUT 60)
 

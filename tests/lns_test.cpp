@@ -1,20 +1,13 @@
 #include <gtest/gtest.h>
 
-#include <chrono>
 
 #include "lnslab/lns.hpp"
 #include "lnslab/validator.hpp"
 #include "lns_fixture.hpp"
+#include "steady_clock.hpp"
 
 namespace lnslab {
 namespace {
-
-class SteadyTestClock final : public Clock {
-public:
-    double now_seconds() const override {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    }
-};
 
 constexpr StrategyKind kAllStrategies[] = {StrategyKind::kRandomWalk, StrategyKind::kRandomWalkProb,
                                           StrategyKind::kIntersection, StrategyKind::kRandom, StrategyKind::kAdaptive};
@@ -120,7 +113,7 @@ TEST(Lns, NeighborhoodOfAllAgentsWhenMIsLarge) {
 TEST(Lns, TimeLimitIsRoughlyKept) {
     // A sanity check, not a timing test: the loop stops soon after the core-time budget.
     const testing::SolvedInstance fixture = testing::solved_random_instance(24, 10.0, 150, 8);
-    SteadyTestClock clock;
+    native::SteadyClock clock;
     LnsOptions options;
     options.time_limit = 0.3;
     options.strategy = StrategyKind::kRandomWalkProb;
