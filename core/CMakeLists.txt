@@ -6,6 +6,7 @@ add_library(lnslab_core STATIC
   src/grid.cpp
   src/initial_solver.cpp
   src/instance.cpp
+  src/lacam2.cpp
   src/lns.cpp
   src/map_format.cpp
   src/metrics.cpp
@@ -20,6 +21,7 @@ add_library(lnslab_core STATIC
   src/pbs_replanner.cpp
   src/path_table.cpp
   src/paths_format.cpp
+  src/pibt.cpp
   src/prioritized_planning.cpp
   src/prioritized_replanner.cpp
   src/priority_graph.cpp

@@ -13,6 +13,7 @@ include(GoogleTest)
 add_executable(lnslab_tests
   distance_table_test.cpp
   generators_test.cpp
+  lacam2_test.cpp
   lns_fixture.cpp
   lns_test.cpp
   map_format_test.cpp

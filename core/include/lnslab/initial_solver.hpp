@@ -17,15 +17,15 @@ namespace lnslab {
 /// What an initial solver did.
 struct InitialSolveStats {
     bool solved = false;
-    int attempts = 0;      ///< priority orders tried (PP) or repair rounds
+    int attempts = 0;      ///< priority orders tried (PP), repair rounds, or PIBT runs (LaCAM2)
     double seconds = 0.0;  ///< time spent, by the injected clock
     PlannerStats planner;  ///< single-agent planner counters
 };
 
 /// The initial solvers lnslab offers.
-enum class InitialSolverKind { kPrioritized };
+enum class InitialSolverKind { kPrioritized, kLacam2 };
 
-/// Command-line name of an initial solver: pp.
+/// Command-line name of an initial solver: pp or lacam2.
 std::string_view initial_solver_name(InitialSolverKind kind);
 
 /// The initial solver with command-line name `name`, if any.
