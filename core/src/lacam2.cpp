@@ -229,7 +229,6 @@ private:
     // --- explored table: open addressing over node ids, keyed by configuration ---------------
 
     int find(std::span<const std::int32_t> c, std::uint64_t hash) {
-        if (slots_.empty()) return kNone;
         const std::size_t mask = slots_.size() - 1;
         for (std::size_t s = hash & mask;; s = (s + 1) & mask) {
             const int node = slots_[s];
