@@ -45,10 +45,12 @@ void print_summary(const SolveReport& r) {
     if (!o.init_paths.empty()) {
         std::printf("initial         delay %lld, read from %s\n", static_cast<long long>(initial_delay), o.init_paths.c_str());
     } else {
-        std::printf("initial (%s)    delay %lld in %.3f s (%d attempt%s, %.1f us per agent planned)\n", o.init.c_str(),
-                    static_cast<long long>(initial_delay), r.initial.seconds, r.initial.attempts,
-                    r.initial.attempts == 1 ? "" : "s",
-                    1e6 * r.initial.seconds / static_cast<double>(std::max<std::int64_t>(1, r.initial.planner.calls)));
+        std::printf("initial (%s)    delay %lld in %.3f s (%d attempt%s", o.init.c_str(), static_cast<long long>(initial_delay),
+                    r.initial.seconds, r.initial.attempts, r.initial.attempts == 1 ? "" : "s");
+        if (r.initial.planner.calls > 0) {
+            std::printf(", %.1f us per agent planned", 1e6 * r.initial.seconds / static_cast<double>(r.initial.planner.calls));
+        }
+        std::printf(")\n");
     }
     if (r.lns != nullptr) {
         const Lns& lns = *r.lns;

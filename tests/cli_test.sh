@@ -61,6 +61,10 @@ expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --time-l
   --strategy intersection --neighborhood-size 4 --out "$work/t.json"
 grep -q '"stop_reason": "time limit"' "$work/t.json" || { echo "FAIL: wall time limit"; failures=$((failures + 1)); }
 
+# LaCAM2 as the initial solver.
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 200 --init lacam2 --max-iterations 20 --out "$work/l.json"
+grep -q '"solver": "lacam2"' "$work/l.json" || { echo "FAIL: lacam2 not reported"; failures=$((failures + 1)); }
+
 # A saved solution is a valid starting point; a wrong one is refused.
 "$lnslab" solve --map "$map" --scen "$scen" --agents 150 --seed 3 --time-limit 0 --paths "$work/init.txt" >/dev/null
 expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 150 --init-paths "$work/init.txt" --max-iterations 50 \

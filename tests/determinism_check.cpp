@@ -1,6 +1,7 @@
 // The golden determinism check, built natively and for WebAssembly: generates an instance from a
 // fixed seed, solves it with prioritized planning, improves it with 300 iterations of every LNS
-// strategy, validates it, and compares the solution hash with the pinned value.
+// strategy, validates it, and compares the solution hash with the pinned value; then solves the
+// same instance with LaCAM2 and compares that hash with its own pin.
 // Both builds must print the same hash; a change to any algorithm that alters results must
 // update the pin deliberately.
 
@@ -9,12 +10,14 @@
 
 #include "lnslab/generators.hpp"
 #include "lnslab/instance.hpp"
+#include "lnslab/lacam2.hpp"
 #include "lnslab/lns.hpp"
 #include "lnslab/prioritized_planning.hpp"
 #include "lnslab/validator.hpp"
 
 namespace {
 constexpr unsigned long long kGoldenHash = 0x4c12653d91bb3f7cULL;
+constexpr unsigned long long kGoldenLacam2Hash = 0x18d56011169c615fULL;
 }
 
 int main() {
@@ -54,5 +57,15 @@ int main() {
     std::printf("sum_of_costs=%lld hash=%016llx valid=%s\n", static_cast<long long>(sum_of_costs(solution)), hash,
                 v.ok() ? "yes" : v.message.c_str());
     if (hash != kGoldenHash) std::printf("hash differs from the golden %016llx\n", kGoldenHash);
-    return v.ok() && hash == kGoldenHash ? 0 : 1;
+
+    Rng lacam_rng(11);
+    Solution lacam;
+    InitialSolveStats lacam_stats;
+    const Status lacam_status = solve_lacam2(instance.value(), lacam_rng, Deadline::never(clock), lacam, lacam_stats);
+    const bool lacam_valid = lacam_status.is_ok() && validate_solution(instance.value(), lacam).ok();
+    const auto lacam_hash = static_cast<unsigned long long>(lacam_status.is_ok() ? solution_hash(lacam) : 0);
+    std::printf("lacam2 sum_of_costs=%lld hash=%016llx valid=%s\n", static_cast<long long>(sum_of_costs(lacam)),
+                lacam_hash, lacam_valid ? "yes" : "no");
+    if (lacam_hash != kGoldenLacam2Hash) std::printf("lacam2 hash differs from the golden %016llx\n", kGoldenLacam2Hash);
+    return v.ok() && hash == kGoldenHash && lacam_valid && lacam_hash == kGoldenLacam2Hash ? 0 : 1;
 }
