@@ -10,6 +10,8 @@
 namespace lnslab::bench {
 namespace {
 
+constexpr InitialSolverKind kInitialSolvers[] = {InitialSolverKind::kPrioritized, InitialSolverKind::kLacam2};
+
 bool read(const std::string& path, std::string& out) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return false;
@@ -28,19 +30,28 @@ bool load(const Scene& scene, const std::string& folder, std::vector<LoadedScene
         return false;
     }
     Result<Instance> instance = load_instance(map_text, scen_text, scene.agents);
-    LoadedScene loaded{std::string(scene.map) + "/" + std::to_string(scene.agents), {}, {}, {}};
+    LoadedScene loaded;
+    loaded.label = std::string(scene.map) + "/" + std::to_string(scene.agents);
     if (!instance.is_ok()) {
         loaded.error = instance.message();
         out.push_back(std::move(loaded));
         return true;
     }
     loaded.instance = std::move(instance).value();
+    // The CLI's initial stream for seed 0; prioritized planning first, then the fallbacks for
+    // instances it cannot solve in 10 s (e.g. random-32-32-20/250).
     native::SteadyClock clock;
-    Rng rng(Rng::derive_seed(0, 0));  // the CLI's initial stream for seed 0
-    InitialSolveStats stats;
-    const Status solved =
-        solve_initial(InitialSolverKind::kPrioritized, loaded.instance, rng, Deadline(clock, 10.0), loaded.initial, stats);
-    if (!solved.is_ok()) loaded.error = "no initial solution: " + solved.message();
+    for (const InitialSolverKind kind : kInitialSolvers) {
+        Rng rng(Rng::derive_seed(0, 0));
+        InitialSolveStats stats;
+        const Status solved = solve_initial(kind, loaded.instance, rng, Deadline(clock, 10.0), loaded.initial, stats);
+        if (solved.is_ok()) {
+            loaded.initial_solver = std::string(initial_solver_name(kind));
+            loaded.error.clear();
+            break;
+        }
+        loaded.error += (loaded.error.empty() ? "no initial solution: " : "; ") + solved.message();
+    }
     out.push_back(std::move(loaded));
     return true;
 }

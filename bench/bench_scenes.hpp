@@ -17,6 +17,7 @@ struct LoadedScene {
     std::string label;  ///< "<map>/<agents>"
     Instance instance;
     Solution initial;   ///< empty when no initial solver succeeded
+    std::string initial_solver;  ///< which one produced `initial`
     std::string error;  ///< why `initial` is empty (or the instance failed to load)
 };
 
