@@ -11,6 +11,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(lnslab_tests
+  colliding_scenes.cpp
+  collision_table_test.cpp
   distance_table_test.cpp
   generators_test.cpp
   lns_fixture.cpp
