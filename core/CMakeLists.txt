@@ -30,6 +30,7 @@ add_library(lnslab_core STATIC
   src/scenes.cpp
   src/session.cpp
   src/sipp.cpp
+  src/soft_sipp.cpp
   src/space_time_astar.cpp
   src/space_time_index.cpp
   src/text_lines.cpp

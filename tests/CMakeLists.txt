@@ -28,6 +28,7 @@ add_executable(lnslab_tests
   scenario_format_test.cpp
   session_test.cpp
   sipp_test.cpp
+  soft_sipp_test.cpp
   random_scenes.cpp
   validator_test.cpp
   test_support.cpp
