@@ -9,6 +9,8 @@ add_library(lnslab_core STATIC
   src/initial_solver.cpp
   src/instance.cpp
   src/lns.cpp
+  src/lns2.cpp
+  src/lns2_neighborhoods.cpp
   src/map_format.cpp
   src/metrics.cpp
   src/neighborhood/adaptive.cpp

@@ -60,7 +60,7 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     cmd.add_option("--scen", o.scenario_path, "MovingAI .scen file")->required();
     cmd.add_option("--agents", o.agents, "Use the first K agents of the scenario")->required()->check(positive());
     cmd.add_option("--seed", o.seed, "Random seed")->capture_default_str();
-    cmd.add_option("--init", o.init, "Initial solver")->check(CLI::IsMember({"pp"}))->capture_default_str();
+    cmd.add_option("--init", o.init, "Initial solver")->check(CLI::IsMember({"pp", "lns2"}))->capture_default_str();
     cmd.add_option("--init-paths", o.init_paths,
                    "Start the LNS from this solution (a --paths file) instead of running an initial solver");
     cmd.add_option("--init-time-limit", o.init_time_limit, "Seconds for the initial solver")

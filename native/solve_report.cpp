@@ -87,6 +87,11 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
     init["attempts"] = r.initial.attempts;
     init["planner_calls"] = r.initial.planner.calls;
     init["planner_expansions"] = r.initial.planner.expansions;
+    json collisions = json::array();
+    for (const CollisionCurvePoint& p : r.initial.collision_curve) {
+        collisions.push_back({{"time_s", p.seconds}, {"colliding_pairs", p.colliding_pairs}});
+    }
+    init["collision_curve"] = collisions;
     if (!solved) init["error"] = r.initial_status.message();
     j["initial"] = init;
     if (r.lns != nullptr) {

@@ -17,6 +17,7 @@ add_executable(lnslab_tests
   generators_test.cpp
   lns_fixture.cpp
   lns_test.cpp
+  lns2_test.cpp
   map_format_test.cpp
   metrics_test.cpp
   neighborhood_test.cpp

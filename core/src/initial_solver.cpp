@@ -1,5 +1,6 @@
 #include "lnslab/initial_solver.hpp"
 
+#include "lnslab/lns2.hpp"
 #include "lnslab/prioritized_planning.hpp"
 
 namespace lnslab {
@@ -7,6 +8,7 @@ namespace {
 
 constexpr std::pair<InitialSolverKind, std::string_view> kNames[] = {
     {InitialSolverKind::kPrioritized, "pp"},
+    {InitialSolverKind::kLns2, "lns2"},
 };
 
 }  // namespace
@@ -29,6 +31,7 @@ Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng,
                      Solution& solution, InitialSolveStats& stats) {
     switch (kind) {
         case InitialSolverKind::kPrioritized: return solve_prioritized(instance, rng, deadline, solution, stats);
+        case InitialSolverKind::kLns2: return solve_lns2(instance, rng, deadline, solution, stats);
     }
     return Status::error("unknown initial solver");
 }

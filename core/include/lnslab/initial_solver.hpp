@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "lnslab/clock.hpp"
 #include "lnslab/instance.hpp"
@@ -14,18 +15,26 @@
 
 namespace lnslab {
 
+/// The number of colliding pairs of agents at a moment of a repairing initial solver.
+struct CollisionCurvePoint {
+    double seconds;       ///< since the solver started, by the injected clock
+    int colliding_pairs;  ///< pairs of agents whose paths collide
+};
+
 /// What an initial solver did.
 struct InitialSolveStats {
     bool solved = false;
-    int attempts = 0;      ///< priority orders tried (PP) or repair rounds
+    int attempts = 0;      ///< priority orders tried (PP); repair iterations (LNS2, 0 when its first PP succeeds)
     double seconds = 0.0;  ///< time spent, by the injected clock
     PlannerStats planner;  ///< single-agent planner counters
+    /// LNS2: colliding pairs once every agent has a path, then at every change; empty for PP.
+    std::vector<CollisionCurvePoint> collision_curve;
 };
 
 /// The initial solvers lnslab offers.
-enum class InitialSolverKind { kPrioritized };
+enum class InitialSolverKind { kPrioritized, kLns2 };
 
-/// Command-line name of an initial solver: pp.
+/// Command-line name of an initial solver: pp, lns2.
 std::string_view initial_solver_name(InitialSolverKind kind);
 
 /// The initial solver with command-line name `name`, if any.

@@ -1,0 +1,168 @@
+#include "lnslab/lns2.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "lnslab/generators.hpp"
+#include "lnslab/prioritized_planning.hpp"
+#include "lnslab/validator.hpp"
+#include "test_support.hpp"
+
+namespace lnslab {
+namespace {
+
+// A clock that moves forward a little every time it is read.
+class SteppingClock final : public Clock {
+public:
+    double now_seconds() const override { return now_ += 0.001; }
+
+private:
+    mutable double now_ = 0.0;
+};
+
+// Solves with a clock that never moves: only success ends the search.
+Solution solve_or_fail(const Instance& instance, std::uint64_t seed, InitialSolveStats& stats,
+                       const Lns2Options& options = {}) {
+    ManualClock clock;
+    Rng rng(seed);
+    Solution solution;
+    const Status s = solve_lns2(instance, rng, Deadline(clock, 1.0), solution, stats, options);
+    EXPECT_TRUE(s.is_ok()) << s.message();
+    return solution;
+}
+
+// True when prioritized planning fails for every priority order of `instance`'s agents.
+bool every_order_fails(const Instance& instance) {
+    std::vector<int> order(static_cast<std::size_t>(instance.agent_count()));
+    std::iota(order.begin(), order.end(), 0);
+    do {
+        Sipp sipp(instance);
+        PathTable table(instance.grid().cell_count());
+        Solution solution(order.size());
+        if (plan_in_order(order, sipp, table, solution, [](int) { return kForever; }) == instance.agent_count()) return false;
+    } while (std::next_permutation(order.begin(), order.end()));
+    return true;
+}
+
+// A crowded generated instance on which the first priority order fails for most seeds.
+Instance crowded_instance() {
+    Rng rng(21);
+    const Grid grid = generate_random_map(16, 16, 20.0, rng).value();
+    const std::vector<ScenarioEntry> entries = generate_scenario(grid, "crowded.map", 90, rng).value();
+    return Instance::create(grid, select_agents(entries, grid, 90).value()).value();
+}
+
+TEST(Lns2, SolvesTheFirst200AgentsOfEveryBenchmarkMap) {
+    for (const char* map : {"empty-32-32", "random-32-32-20", "warehouse-10-20-10-2-1", "ost003d", "den520d", "Paris_1_256"}) {
+        if (!testing::have_map_file(std::string(map) + "-random-1.scen")) GTEST_SKIP() << "benchmark maps not found";
+        Result<Instance> inst = testing::benchmark_instance(map, 1, 200);
+        ASSERT_TRUE(inst.is_ok()) << map << ": " << inst.message();
+        InitialSolveStats stats;
+        const Solution solution = solve_or_fail(inst.value(), 0, stats);
+        const Violation v = validate_solution(inst.value(), solution);
+        EXPECT_TRUE(v.ok()) << map << ": " << v.message;
+        EXPECT_TRUE(stats.solved) << map;
+        ASSERT_FALSE(stats.collision_curve.empty()) << map;
+        EXPECT_EQ(stats.collision_curve.back().colliding_pairs, 0) << map;
+    }
+}
+
+TEST(Lns2, RepairsCollisionsWhenTheFirstOrderFails) {
+    const Instance inst = crowded_instance();
+    int repaired = 0;
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+        InitialSolveStats stats;
+        const Solution solution = solve_or_fail(inst, seed, stats);
+        const Violation v = validate_solution(inst, solution);
+        ASSERT_TRUE(v.ok()) << "seed " << seed << ": " << v.message;
+        const auto& curve = stats.collision_curve;
+        ASSERT_FALSE(curve.empty());
+        EXPECT_EQ(curve.back().colliding_pairs, 0);
+        for (std::size_t i = 1; i < curve.size(); ++i) {
+            EXPECT_LT(curve[i].colliding_pairs, curve[i - 1].colliding_pairs) << "accepted repairs never add pairs";
+            EXPECT_GE(curve[i].seconds, curve[i - 1].seconds);
+        }
+        if (curve.front().colliding_pairs > 0) {
+            ++repaired;
+            EXPECT_GT(stats.attempts, 0);
+        } else {
+            EXPECT_EQ(stats.attempts, 0);
+        }
+        EXPECT_GE(stats.planner.calls, inst.agent_count());
+    }
+    EXPECT_GE(repaired, 3) << "the instance should need repairs for most seeds";
+}
+
+TEST(Lns2, SucceedsWherePrioritizedPlanningFailsForEveryOrder) {
+    // A corridor with two dead-end pockets. Agent 3 crosses it from end to end while the others
+    // shuffle between the corridor and the pockets; whichever agent PP plans first takes a
+    // shortest path that leaves some later agent no way through. (Two agents alone never
+    // qualify: with both in every neighborhood, each repair is PP again.)
+    // ......
+    // @.@@.@
+    // @.@@.@
+    const Instance inst =
+        testing::instance_from_rows({"......", "@.@@.@", "@.@@.@"}, {{1, 0, 4, 1}, {3, 0, 2, 0}, {1, 1, 1, 0}, {5, 0, 0, 0}})
+            .value();
+    ASSERT_TRUE(every_order_fails(inst));
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+        SteppingClock clock;
+        Rng rng(seed);
+        Solution solution;
+        InitialSolveStats stats;
+        const Status s = solve_lns2(inst, rng, Deadline(clock, 10.0), solution, stats);
+        ASSERT_TRUE(s.is_ok()) << "seed " << seed << ": " << s.message();
+        const Violation v = validate_solution(inst, solution);
+        EXPECT_TRUE(v.ok()) << "seed " << seed << ": " << v.message;
+        EXPECT_GT(stats.collision_curve.front().colliding_pairs, 0);
+        EXPECT_GT(stats.attempts, 0);
+    }
+}
+
+TEST(Lns2, ReportsTheCollidingPairsLeftWhenTheBudgetEnds) {
+    // Two agents swapping ends of a corridor with no room to pass: unsolvable.
+    const Instance inst = testing::instance_from_rows({"...."}, {{0, 0, 3, 0}, {3, 0, 0, 0}}).value();
+    ASSERT_TRUE(every_order_fails(inst));
+    SteppingClock clock;
+    Rng rng(1);
+    Solution solution;
+    InitialSolveStats stats;
+    const Status s = solve_lns2(inst, rng, Deadline(clock, 0.5), solution, stats);
+    ASSERT_FALSE(s.is_ok());
+    EXPECT_FALSE(stats.solved);
+    EXPECT_TRUE(solution.empty());
+    EXPECT_GT(stats.attempts, 10);
+    EXPECT_NE(s.message().find("LNS2 found no collision-free solution within the time limit: 1 colliding pair left after"),
+              std::string::npos)
+        << s.message();
+    ASSERT_EQ(stats.collision_curve.size(), 1u);
+    EXPECT_EQ(stats.collision_curve.front().colliding_pairs, 1);
+}
+
+TEST(Lns2, SameSeedSameSolutionOtherSeedsDiffer) {
+    const Instance inst = crowded_instance();
+    InitialSolveStats stats;
+    const std::uint64_t first = solution_hash(solve_or_fail(inst, 5, stats));
+    const int attempts = stats.attempts;
+    EXPECT_EQ(solution_hash(solve_or_fail(inst, 5, stats)), first);
+    EXPECT_EQ(stats.attempts, attempts);
+    int different = 0;
+    for (std::uint64_t seed = 6; seed < 10; ++seed) different += solution_hash(solve_or_fail(inst, seed, stats)) != first;
+    EXPECT_GE(different, 3);
+}
+
+TEST(Lns2, IsOfferedAsAnInitialSolver) {
+    ASSERT_EQ(parse_initial_solver("lns2"), InitialSolverKind::kLns2);
+    EXPECT_EQ(initial_solver_name(InitialSolverKind::kLns2), "lns2");
+    const Instance inst = crowded_instance();
+    ManualClock clock;
+    Rng rng(3);
+    Solution solution;
+    InitialSolveStats stats;
+    ASSERT_TRUE(solve_initial(InitialSolverKind::kLns2, inst, rng, Deadline(clock, 1.0), solution, stats).is_ok());
+    EXPECT_TRUE(validate_solution(inst, solution).ok());
+}
+
+}  // namespace
+}  // namespace lnslab
