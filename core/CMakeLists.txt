@@ -1,6 +1,8 @@
 # The portable core: no platform code, no I/O, no threads, no globals.
 add_library(lnslab_core STATIC
   src/agent_set.cpp
+  src/collision_graph.cpp
+  src/collision_table.cpp
   src/distance_table.cpp
   src/generators.cpp
   src/grid.cpp
@@ -8,6 +10,8 @@ add_library(lnslab_core STATIC
   src/instance.cpp
   src/lacam2.cpp
   src/lns.cpp
+  src/lns2.cpp
+  src/lns2_neighborhoods.cpp
   src/map_format.cpp
   src/metrics.cpp
   src/neighborhood/adaptive.cpp
@@ -30,6 +34,7 @@ add_library(lnslab_core STATIC
   src/scenes.cpp
   src/session.cpp
   src/sipp.cpp
+  src/soft_sipp.cpp
   src/space_time_astar.cpp
   src/space_time_index.cpp
   src/text_lines.cpp

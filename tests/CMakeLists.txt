@@ -11,11 +11,14 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(lnslab_tests
+  colliding_scenes.cpp
+  collision_table_test.cpp
   distance_table_test.cpp
   generators_test.cpp
   lacam2_test.cpp
   lns_fixture.cpp
   lns_test.cpp
+  lns2_test.cpp
   map_format_test.cpp
   metrics_test.cpp
   neighborhood_test.cpp
@@ -27,6 +30,7 @@ add_executable(lnslab_tests
   scenario_format_test.cpp
   session_test.cpp
   sipp_test.cpp
+  soft_sipp_test.cpp
   random_scenes.cpp
   validator_test.cpp
   test_support.cpp

@@ -61,7 +61,10 @@ expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --time-l
   --strategy intersection --neighborhood-size 4 --out "$work/t.json"
 grep -q '"stop_reason": "time limit"' "$work/t.json" || { echo "FAIL: wall time limit"; failures=$((failures + 1)); }
 
-# LaCAM2 as the initial solver.
+# LNS2 and LaCAM2 as initial solvers.
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 200 --init lns2 --max-iterations 20 --out "$work/n.json"
+grep -q '"solver": "lns2"' "$work/n.json" || { echo "FAIL: lns2 not reported"; failures=$((failures + 1)); }
+grep -q '"collision_curve"' "$work/n.json" || { echo "FAIL: lns2 collision curve missing"; failures=$((failures + 1)); }
 expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 200 --init lacam2 --max-iterations 20 --out "$work/l.json"
 grep -q '"solver": "lacam2"' "$work/l.json" || { echo "FAIL: lacam2 not reported"; failures=$((failures + 1)); }
 
