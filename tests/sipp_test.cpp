@@ -76,13 +76,14 @@ TEST(Sipp, FailsWhenSomeoneParksOnTheGoalOrTheBoundIsTooTight) {
     EXPECT_FALSE(sipp.plan(0, table, kForever, path));
 }
 
-TEST(Sipp, MatchesSpaceTimeAStarOnRandomScenes) {
-    Rng rng(2024);
+// Checks SIPP against space-time A* on `scenes` random scenes drawn from `seed`.
+void expect_sipp_matches_astar(std::uint64_t seed, int max_side, int max_fixed, int scenes) {
+    Rng rng(seed);
     int compared = 0;
     int solved = 0;
     int bounded = 0;
-    while (compared < 600) {
-        std::optional<testing::PlanningScene> scene = testing::random_planning_scene(rng, 9, 8);
+    while (compared < scenes) {
+        std::optional<testing::PlanningScene> scene = testing::random_planning_scene(rng, max_side, max_fixed);
         if (!scene) continue;
         ++compared;
         Sipp sipp(scene->instance);
@@ -90,15 +91,15 @@ TEST(Sipp, MatchesSpaceTimeAStarOnRandomScenes) {
         Path reference;
         const bool found = sipp.plan(scene->agent, scene->table, kForever, fast);
         const bool found_reference = plan_space_time_astar(scene->instance, scene->agent, scene->table, kForever, reference);
-        ASSERT_EQ(found, found_reference) << "scene " << compared;
+        ASSERT_EQ(found, found_reference) << "seed " << seed << " scene " << compared;
         if (!found) continue;
         ++solved;
-        ASSERT_EQ(path_cost(fast), path_cost(reference)) << "scene " << compared;
+        ASSERT_EQ(path_cost(fast), path_cost(reference)) << "seed " << seed << " scene " << compared;
         ASSERT_EQ(static_cast<int>(fast.size()) - 1, path_cost(fast)) << "SIPP paths are trimmed";
         Solution all = scene->fixed;
         all.back() = fast;
         const Violation v = validate_solution(scene->instance, all);
-        ASSERT_TRUE(v.ok()) << "scene " << compared << ": " << v.message;
+        ASSERT_TRUE(v.ok()) << "seed " << seed << " scene " << compared << ": " << v.message;
         // The bound: with cost - 1 both give up, with the cost both succeed.
         const int cost = path_cost(fast);
         if (cost > 0) {
@@ -109,8 +110,16 @@ TEST(Sipp, MatchesSpaceTimeAStarOnRandomScenes) {
             ASSERT_TRUE(plan_space_time_astar(scene->instance, scene->agent, scene->table, cost, reference));
         }
     }
-    EXPECT_GT(solved, 450);
-    EXPECT_GT(bounded, 400);
+    EXPECT_GT(solved, scenes / 2);
+    EXPECT_GT(bounded, scenes / 2);
+}
+
+TEST(Sipp, MatchesSpaceTimeAStarOnRandomScenes) { expect_sipp_matches_astar(2024, 9, 8, 600); }
+
+TEST(Sipp, MatchesSpaceTimeAStarOnCrowdedScenes) {
+    // Seed 77 once exposed SIPP closing a span with a late arrival when f-values tied.
+    expect_sipp_matches_astar(77, 8, 7, 600);
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) expect_sipp_matches_astar(seed, 7, 12, 1000);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ Sipp::Sipp(const Instance& instance)
       first_at_vertex_(static_cast<std::size_t>(instance.grid().cell_count()), -1),
       vertex_stamp_(static_cast<std::size_t>(instance.grid().cell_count()), 0) {}
 
-void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, int f) {
+void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, int f, int h) {
     ++stats_.generated;
     const auto v = static_cast<std::size_t>(vertex);
     if (vertex_stamp_[v] != stamp_) {
@@ -25,16 +25,20 @@ void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, i
     for (int n = first_at_vertex_[v]; n != -1; n = nodes_[static_cast<std::size_t>(n)].next_at_vertex) {
         Node& node = nodes_[static_cast<std::size_t>(n)];
         if (node.span_last != span.last) continue;
-        if (node.closed || node.arrival <= arrival) return;
-        node.arrival = arrival;  // a cheaper way into this span: re-queue (the old entry goes stale)
+        if (node.arrival <= arrival) return;
+        // An earlier way into this span: re-queue it, reopening it if it was expanded already.
+        // f = max(t + h, goal's last visit + 1) ties many states, and ties go to later arrivals,
+        // so a span can be expanded before its earliest arrival is known.
+        node.arrival = arrival;
         node.parent = parent;
-        open_.push({f, arrival, n});
+        node.closed = false;
+        open_.push({f, h, arrival, n});
         return;
     }
     const auto id = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back({vertex, span.last, span.agent_after, arrival, parent, first_at_vertex_[v], false});
     first_at_vertex_[v] = id;
-    open_.push({f, arrival, id});
+    open_.push({f, h, arrival, id});
 }
 
 bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& path) {
@@ -58,7 +62,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
     open_.clear();
     const int root_f = std::max(h[start], earliest_finish);
     if (root_f > cost_upper_bound) return false;
-    generate(span, start, 0, -1, root_f);
+    generate(span, start, 0, -1, root_f, h[start]);
 
     while (!open_.empty()) {
         const OpenEntry entry = open_.pop();
@@ -91,7 +95,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
                 if (at <= span.last && at <= latest) {
                     const int f = std::max(at + hv, earliest_finish);
                     if (f > cost_upper_bound) break;  // later spans of v arrive later still
-                    generate(span, v, at, entry.node, f);
+                    generate(span, v, at, entry.node, f, hv);
                 }
                 if (span.last == kForever) break;
                 t = span.last + 1;

@@ -56,19 +56,23 @@ private:
     };
     struct OpenEntry {
         std::int32_t f;
+        std::int32_t h;
         std::int32_t arrival;
         std::int32_t node;
     };
-    // Least f first; among equal f the later arrival (nearer the goal); then the older node.
+    // Least f first; among equal f the state nearer the goal (where f = t + h this is the later
+    // arrival, the usual depth-first tie break; where f is the goal's earliest finish it heads for
+    // the goal instead of for late arrivals), then the later arrival, then the older node.
     struct OpenOrder {
         bool operator()(const OpenEntry& a, const OpenEntry& b) const {
             if (a.f != b.f) return a.f < b.f;
+            if (a.h != b.h) return a.h < b.h;
             if (a.arrival != b.arrival) return a.arrival > b.arrival;
             return a.node < b.node;
         }
     };
 
-    void generate(const FreeSpan& span, int vertex, int arrival, int parent, int f);
+    void generate(const FreeSpan& span, int vertex, int arrival, int parent, int f, int h);
     void build_path(int goal_node, Path& path) const;
 
     const Instance& instance_;
