@@ -1,6 +1,7 @@
 # The portable core: no platform code, no I/O, no threads, no globals.
 add_library(lnslab_core STATIC
   src/agent_set.cpp
+  src/conflicts.cpp
   src/distance_table.cpp
   src/generators.cpp
   src/grid.cpp

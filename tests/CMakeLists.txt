@@ -11,6 +11,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(lnslab_tests
+  conflicts_test.cpp
   distance_table_test.cpp
   generators_test.cpp
   lns_fixture.cpp
@@ -18,6 +19,7 @@ add_executable(lnslab_tests
   map_format_test.cpp
   metrics_test.cpp
   neighborhood_test.cpp
+  option_names_test.cpp
   path_table_test.cpp
   pbs_test.cpp
   paths_format_test.cpp

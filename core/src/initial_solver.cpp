@@ -33,4 +33,10 @@ Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng,
     return Status::error("unknown initial solver");
 }
 
+std::vector<std::string_view> initial_solver_names() {
+    std::vector<std::string_view> names;
+    for (const auto& entry : kNames) names.push_back(entry.second);
+    return names;
+}
+
 }  // namespace lnslab

@@ -15,6 +15,39 @@ std::string_view replanner_name(ReplannerKind kind) { return kind == ReplannerKi
 
 namespace {
 
+constexpr Acceptance kAcceptances[] = {Acceptance::kStrict, Acceptance::kNonWorsening};
+constexpr ReplannerKind kReplanners[] = {ReplannerKind::kPrioritized, ReplannerKind::kPbs};
+
+}  // namespace
+
+std::optional<Acceptance> parse_acceptance(std::string_view name) {
+    for (const Acceptance a : kAcceptances) {
+        if (acceptance_name(a) == name) return a;
+    }
+    return std::nullopt;
+}
+
+std::optional<ReplannerKind> parse_replanner(std::string_view name) {
+    for (const ReplannerKind k : kReplanners) {
+        if (replanner_name(k) == name) return k;
+    }
+    return std::nullopt;
+}
+
+std::vector<std::string_view> acceptance_names() {
+    std::vector<std::string_view> names;
+    for (const Acceptance a : kAcceptances) names.push_back(acceptance_name(a));
+    return names;
+}
+
+std::vector<std::string_view> replanner_names() {
+    std::vector<std::string_view> names;
+    for (const ReplannerKind k : kReplanners) names.push_back(replanner_name(k));
+    return names;
+}
+
+namespace {
+
 std::unique_ptr<Replanner> make_replanner(const LnsOptions& options, const Instance& instance, Rng& rng) {
     if (options.replanner == ReplannerKind::kPbs) return std::make_unique<PbsReplanner>(instance, options.pbs);
     return std::make_unique<PrioritizedReplanner>(instance, rng);

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "lnslab/clock.hpp"
 #include "lnslab/instance.hpp"
@@ -36,5 +37,8 @@ std::optional<InitialSolverKind> parse_initial_solver(std::string_view name);
 /// status says why.
 Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng, const Deadline& deadline,
                      Solution& solution, InitialSolveStats& stats);
+
+/// Command-line names of every initial solver, in the order front ends should list them.
+std::vector<std::string_view> initial_solver_names();
 
 }  // namespace lnslab

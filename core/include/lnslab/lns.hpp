@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -174,5 +175,17 @@ std::string_view acceptance_name(Acceptance acceptance);
 
 /// Command-line name of a replan solver: pp, pbs.
 std::string_view replanner_name(ReplannerKind kind);
+
+/// The acceptance rule with command-line name `name`, if any.
+std::optional<Acceptance> parse_acceptance(std::string_view name);
+
+/// The replan solver with command-line name `name`, if any.
+std::optional<ReplannerKind> parse_replanner(std::string_view name);
+
+/// Command-line names of every acceptance rule (the default first).
+std::vector<std::string_view> acceptance_names();
+
+/// Command-line names of every replan solver (the default first).
+std::vector<std::string_view> replanner_names();
 
 }  // namespace lnslab

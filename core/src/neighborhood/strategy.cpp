@@ -31,6 +31,12 @@ std::optional<StrategyKind> parse_strategy(std::string_view name) {
     return std::nullopt;
 }
 
+std::vector<std::string_view> strategy_names() {
+    std::vector<std::string_view> names;
+    for (const auto& entry : kNames) names.push_back(entry.second);
+    return names;
+}
+
 std::unique_ptr<NeighborhoodStrategy> make_strategy(StrategyKind kind, const Instance& instance,
                                                     const StrategyOptions& options) {
     switch (kind) {

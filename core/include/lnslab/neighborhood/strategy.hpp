@@ -57,6 +57,9 @@ std::string_view strategy_name(StrategyKind kind);
 /// The strategy with command-line name `name`, if any.
 std::optional<StrategyKind> parse_strategy(std::string_view name);
 
+/// Command-line names of every strategy, in the order front ends should list them.
+std::vector<std::string_view> strategy_names();
+
 /// Tunables of the strategies.
 struct StrategyOptions {
     double adaptive_reaction = 0.01;  ///< r in w <- r * gain / |neighborhood| + (1 - r) * w
