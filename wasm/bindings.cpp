@@ -1,0 +1,476 @@
+// The JavaScript face of lnslab: Embind bindings around lnslab::Session. This is the only file
+// with Embind code. Only 32-bit integers, doubles, strings, plain objects and typed arrays cross
+// the boundary (64-bit counts travel as doubles, exact below 2^53; the 64-bit solution hash as a
+// hex string). Nothing throws into JavaScript: fallible calls return {ok, message}.
+//
+// Packed paths (paths(), lastReplacedPaths()): one Int32Array
+//   [n, offset_0, ..., offset_n, vertices...]
+// where path i is vertices[offset_i .. offset_{i+1}) and vertices start at index n + 2.
+// Curve points (curve()): a Float64Array of [core_time_ms, wall_time_ms, iteration, delay] per point.
+// Conflicts (conflicts()): an Int32Array of [kind, first, second, vertex, time] per conflict, kind
+// 0 = vertex, 1 = swap, 2 = target (see lnslab/conflicts.hpp).
+
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "browser_clock.hpp"
+#include "lnslab/conflicts.hpp"
+#include "lnslab/generators.hpp"
+#include "lnslab/map_format.hpp"
+#include "lnslab/paths_format.hpp"
+#include "lnslab/scenario_format.hpp"
+#include "lnslab/scenes.hpp"
+#include "lnslab/session.hpp"
+#include "lnslab/validator.hpp"
+
+namespace lnslab::wasm {
+namespace {
+
+using emscripten::val;
+
+// Largest integer a double holds exactly: the limit of seeds and counts at the boundary.
+constexpr double kMaxExactInteger = 9007199254740992.0;
+
+val status_object(const Status& status) {
+    val out = val::object();
+    out.set("ok", status.is_ok());
+    out.set("message", status.message());
+    return out;
+}
+
+val error_object(const std::string& message) { return status_object(Status::error(message)); }
+
+template <class T>
+val typed_array_copy(const char* type, std::span<const T> items) {
+    // typed_memory_view aliases wasm memory; the constructor copies it out, so later memory
+    // growth cannot invalidate what JavaScript holds.
+    return val::global(type).new_(emscripten::typed_memory_view(items.size(), items.data()));
+}
+
+val int32_array(std::span<const int> items) { return typed_array_copy<int>("Int32Array", items); }
+
+val packed_paths(std::span<const Path> paths) {
+    std::vector<std::int32_t> packed;
+    std::size_t total = 0;
+    for (const Path& p : paths) total += p.size();
+    packed.reserve(paths.size() + 2 + total);
+    packed.push_back(static_cast<std::int32_t>(paths.size()));
+    std::int32_t offset = 0;
+    packed.push_back(offset);
+    for (const Path& p : paths) {
+        offset += static_cast<std::int32_t>(p.size());
+        packed.push_back(offset);
+    }
+    for (const Path& p : paths) packed.insert(packed.end(), p.begin(), p.end());
+    return typed_array_copy<std::int32_t>("Int32Array", packed);
+}
+
+val conflict_array(const std::vector<Conflict>& conflicts) {
+    std::vector<int> flat;
+    flat.reserve(conflicts.size() * 5);
+    for (const Conflict& c : conflicts) {
+        flat.insert(flat.end(), {static_cast<int>(c.kind), c.first, c.second, c.vertex, c.time});
+    }
+    return int32_array(flat);
+}
+
+val string_array(const std::vector<std::string_view>& names) {
+    val out = val::array();
+    for (const std::string_view name : names) out.call<void>("push", std::string(name));
+    return out;
+}
+
+std::string hex64(std::uint64_t value) {
+    char buffer[17];
+    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+    return buffer;
+}
+
+const char* stop_reason_name(StopReason reason) {
+    switch (reason) {
+        case StopReason::kRunning: return "running";
+        case StopReason::kTimeLimit: return "time limit";
+        case StopReason::kIterationLimit: return "iteration limit";
+        case StopReason::kOptimal: return "optimal";
+    }
+    return "unknown";
+}
+
+bool has(const val& object, const char* key) { return !object[key].isUndefined() && !object[key].isNull(); }
+
+// Reads a whole number in [low, high] from object[key] into `out`, or explains what is wrong.
+Status read_integer(const val& object, const char* key, double low, double high, double& out) {
+    if (!has(object, key)) return Status::ok();
+    const val value = object[key];
+    if (!value.isNumber()) return Status::error(std::string(key) + " must be a number");
+    const double number = value.as<double>();
+    if (!(number >= low && number <= high) || std::floor(number) != number) {
+        return Status::error(std::string(key) + " must be a whole number in [" + std::to_string(static_cast<long long>(low)) +
+                             ", " + std::to_string(static_cast<long long>(high)) + "]");
+    }
+    out = number;
+    return Status::ok();
+}
+
+Status read_number(const val& object, const char* key, double& out) {
+    if (!has(object, key)) return Status::ok();
+    const val value = object[key];
+    if (!value.isNumber()) return Status::error(std::string(key) + " must be a number");
+    out = value.as<double>();
+    return Status::ok();
+}
+
+template <class Kind, class Parse>
+Status read_name(const val& object, const char* key, Parse parse, Kind& out) {
+    if (!has(object, key)) return Status::ok();
+    const val value = object[key];
+    if (!value.isString()) return Status::error(std::string(key) + " must be a string");
+    const std::string name = value.as<std::string>();
+    const auto parsed = parse(name);
+    if (!parsed) return Status::error("unknown " + std::string(key) + " '" + name + "'");
+    out = *parsed;
+    return Status::ok();
+}
+
+// The session configuration described by a JavaScript object; absent keys keep the defaults
+// of `lnslab solve` (except timeLimit: absent or Infinity means no limit, the page's default).
+Result<SessionConfig> config_from(const val& o) {
+    SessionConfig config;
+    LnsOptions& lns = config.lns;
+    lns.time_limit = std::numeric_limits<double>::infinity();
+    double seed = 0.0;
+    double neighborhood_size = lns.neighborhood_size;
+    double max_iterations = -1.0;
+    double pbs_node_limit = lns.pbs.node_limit;
+    std::string clock = "core";
+    for (const Status& s : {
+             read_name(o, "init", parse_initial_solver, config.initial_solver),
+             read_name(o, "strategy", parse_strategy, lns.strategy),
+             read_name(o, "replan", parse_replanner, lns.replanner),
+             read_name(o, "accept", parse_acceptance, lns.acceptance),
+             read_integer(o, "seed", 0.0, kMaxExactInteger, seed),
+             read_integer(o, "neighborhoodSize", 1.0, 1e9, neighborhood_size),
+             read_integer(o, "maxIterations", -1.0, kMaxExactInteger, max_iterations),
+             read_integer(o, "pbsNodeLimit", 1.0, 1e9, pbs_node_limit),
+             read_number(o, "initTimeLimit", config.initial_time_limit),
+             read_number(o, "timeLimit", lns.time_limit),
+             read_number(o, "pbsTimeCap", lns.pbs.time_cap),
+             read_number(o, "adaptiveReaction", lns.strategy_options.adaptive_reaction),
+             read_number(o, "adaptiveDecay", lns.strategy_options.adaptive_decay),
+         }) {
+        if (!s.is_ok()) return s;
+    }
+    if (has(o, "clock")) {
+        clock = o["clock"].as<std::string>();
+        if (clock != "core" && clock != "wall") return Status::error("unknown clock '" + clock + "'");
+    }
+    config.seed = static_cast<std::uint64_t>(seed);
+    lns.neighborhood_size = static_cast<int>(neighborhood_size);
+    lns.max_iterations = static_cast<std::int64_t>(max_iterations);
+    lns.pbs.node_limit = static_cast<int>(pbs_node_limit);
+    lns.budget_clock = clock == "core" ? BudgetClock::kCore : BudgetClock::kWall;
+    return config;
+}
+
+}  // namespace
+
+/// One instance, one configuration, one anytime search, for JavaScript.
+class WebSession {
+public:
+    WebSession() : session_(clock_) {}
+
+    /// Parses a MovingAI map and scenario and takes the first `agents` agents.
+    val load(const std::string& map_text, const std::string& scenario_text, int agents) {
+        return status_object(session_.load(map_text, scenario_text, agents));
+    }
+
+    /// Sets solver options from {init, initTimeLimit, replan, strategy, neighborhoodSize, seed,
+    /// accept, timeLimit, maxIterations, clock, adaptiveReaction, adaptiveDecay, pbsNodeLimit,
+    /// pbsTimeCap}; takes effect at the next start().
+    val configure(const val& options) {
+        Result<SessionConfig> config = config_from(options);
+        if (!config.is_ok()) return status_object(config.status());
+        return status_object(session_.configure(config.value()));
+    }
+
+    /// Runs the initial solver; the result also tells what it did.
+    val start() {
+        val out = status_object(session_.start());
+        const InitialSolveStats& stats = session_.initial_stats();
+        out.set("attempts", stats.attempts);
+        out.set("initialTimeMs", stats.seconds * 1000.0);
+        out.set("plannerCalls", static_cast<double>(stats.planner.calls));
+        return out;
+    }
+
+    /// Starts the LNS from a solution in the `--paths` text format (checked by the validator).
+    val start_from(const std::string& paths_text) {
+        const Instance* instance = session_.instance();
+        if (instance == nullptr) return error_object("no instance loaded");
+        Result<Solution> parsed = parse_paths(paths_text, instance->grid());
+        if (!parsed.is_ok()) return status_object(parsed.status());
+        const Violation v = validate_solution(*instance, parsed.value());
+        if (!v.ok()) return error_object("not a valid solution: " + v.message);
+        return status_object(session_.start_from(std::move(parsed).value()));
+    }
+
+    /// Runs LNS iterations for `budget_ms` of wall time (at most `max_iterations`, negative: no
+    /// cap) and reports where the search stands.
+    val step_capped(double budget_ms, int max_iterations) {
+        Result<StepReport> stepped = session_.step(budget_ms / 1000.0, max_iterations);
+        if (!stepped.is_ok()) return status_object(stepped.status());
+        const StepReport& r = stepped.value();
+        const Lns& lns = *session_.search();
+        val out = status_object(Status::ok());
+        out.set("iterationsDone", r.iterations_done);
+        out.set("iterations", static_cast<double>(r.iterations));
+        out.set("acceptedIterations", static_cast<double>(lns.accepted_iterations()));
+        out.set("delay", static_cast<double>(r.delay));
+        out.set("sumOfCosts", static_cast<double>(r.sum_of_costs));
+        out.set("coreTimeMs", r.core_time * 1000.0);
+        out.set("wallTimeMs", r.wall_time * 1000.0);
+        out.set("improved", r.improved);
+        out.set("finished", r.finished);
+        out.set("stopReason", std::string(stop_reason_name(lns.stop_reason())));
+        const IterationRecord& last = lns.last_iteration();
+        out.set("lastAccepted", last.accepted);
+        out.set("lastStrategy", std::string(last.strategy));
+        out.set("lastNeighborhood", int32_array(lns.last_neighborhood()));
+        return out;
+    }
+
+    /// step_capped() without an iteration cap.
+    val step(double budget_ms) { return step_capped(budget_ms, -1); }
+
+    /// The current solution, packed (see the top of this file); empty before start().
+    val paths() const {
+        const Solution* solution = session_.solution();
+        return packed_paths(solution != nullptr ? std::span<const Path>(*solution) : std::span<const Path>());
+    }
+
+    /// The old paths of the last neighborhood, packed, in the order of lastNeighborhood; empty
+    /// unless the last iteration was accepted.
+    val last_replaced_paths() const {
+        const Lns* lns = session_.search();
+        return packed_paths(lns != nullptr ? lns->last_replaced_paths() : std::span<const Path>());
+    }
+
+    /// Curve points from index `first` on (see the top of this file).
+    val curve_from(int first) const {
+        std::vector<double> flat;
+        if (const Lns* lns = session_.search()) {
+            const std::vector<CurvePoint>& curve = lns->curve();
+            for (std::size_t i = static_cast<std::size_t>(std::max(first, 0)); i < curve.size(); ++i) {
+                const CurvePoint& p = curve[i];
+                flat.insert(flat.end(), {p.core_time * 1000.0, p.wall_time * 1000.0, static_cast<double>(p.iteration),
+                                         static_cast<double>(p.delay)});
+            }
+        }
+        return typed_array_copy<double>("Float64Array", flat);
+    }
+
+    /// Every curve point.
+    val curve() const { return curve_from(0); }
+
+    /// Counters of the search: iterations, acceptedIterations, failedSelections, delay,
+    /// initialDelay, sumOfCosts, coreTimeMs, wallTimeMs, areaUnderCurve (delay x seconds, as the
+    /// CLI's `auc`), iterationsPerSecond (per core second), stopReason, finished.
+    val stats() const {
+        val out = val::object();
+        const Lns* lns = session_.search();
+        if (lns == nullptr) return out;
+        out.set("iterations", static_cast<double>(lns->iterations()));
+        out.set("acceptedIterations", static_cast<double>(lns->accepted_iterations()));
+        out.set("failedSelections", static_cast<double>(lns->failed_selections()));
+        out.set("delay", static_cast<double>(lns->delay()));
+        out.set("initialDelay", static_cast<double>(lns->initial_delay()));
+        out.set("sumOfCosts", static_cast<double>(lns->sum_of_costs()));
+        out.set("coreTimeMs", lns->core_time() * 1000.0);
+        out.set("wallTimeMs", lns->wall_time() * 1000.0);
+        out.set("areaUnderCurve", lns->area_under_curve());
+        out.set("iterationsPerSecond",
+                lns->core_time() > 0.0 ? static_cast<double>(lns->iterations()) / lns->core_time() : 0.0);
+        out.set("stopReason", std::string(stop_reason_name(lns->stop_reason())));
+        out.set("finished", lns->finished());
+        return out;
+    }
+
+    /// Current delay of each agent (empty before start()).
+    val agent_delays() const {
+        const Lns* lns = session_.search();
+        return int32_array(lns != nullptr ? lns->agent_delays() : std::span<const int>());
+    }
+
+    /// The map and agents: {width, height, agents, freeCells, sumOfDistances, cells (Uint8Array,
+    /// 1 = passable, row-major), starts, goals (Int32Array of vertices)}, or {} before load().
+    val instance() const {
+        val out = val::object();
+        const Instance* instance = session_.instance();
+        if (instance == nullptr) return out;
+        const Grid& grid = instance->grid();
+        out.set("width", grid.width());
+        out.set("height", grid.height());
+        out.set("agents", instance->agent_count());
+        out.set("freeCells", grid.free_cell_count());
+        out.set("sumOfDistances", static_cast<double>(instance->sum_of_distances()));
+        out.set("cells", typed_array_copy<std::uint8_t>("Uint8Array", grid.passability()));
+        std::vector<int> starts;
+        std::vector<int> goals;
+        for (const Agent& a : instance->agents()) {
+            starts.push_back(a.start);
+            goals.push_back(a.goal);
+        }
+        out.set("starts", int32_array(starts));
+        out.set("goals", int32_array(goals));
+        return out;
+    }
+
+    /// The current solution in the `--paths` text format ("" before start()).
+    std::string export_paths() const {
+        const Solution* solution = session_.solution();
+        const Instance* instance = session_.instance();
+        return solution != nullptr && instance != nullptr ? write_paths(instance->grid(), *solution) : std::string();
+    }
+
+    /// 64-bit FNV-1a hash of the current solution as 16 hex digits, as `lnslab solve --out`
+    /// reports it ("" before start()).
+    std::string solution_hash_hex() const {
+        const Solution* solution = session_.solution();
+        return solution != nullptr ? hex64(solution_hash(*solution)) : std::string();
+    }
+
+    /// The validator's verdict on the current solution: {ok, message}.
+    val validate() const {
+        const Solution* solution = session_.solution();
+        const Instance* instance = session_.instance();
+        if (solution == nullptr || instance == nullptr) return error_object("no solution yet");
+        const Violation v = validate_solution(*instance, *solution);
+        return status_object(v.ok() ? Status::ok() : Status::error(v.message));
+    }
+
+    /// Up to `max_conflicts` conflicts of the current solution (see the top of this file).
+    val conflicts(int max_conflicts) const {
+        const Solution* solution = session_.solution();
+        const Instance* instance = session_.instance();
+        if (solution == nullptr || instance == nullptr) return int32_array({});
+        return conflict_array(find_conflicts(*instance, *solution, max_conflicts));
+    }
+
+    /// Reads a `--paths` text for viewing without starting from it: {ok (parsed), message,
+    /// valid, violation, paths (packed), conflicts (up to `max_conflicts`)}.
+    val inspect_paths(const std::string& paths_text, int max_conflicts) const {
+        const Instance* instance = session_.instance();
+        if (instance == nullptr) return error_object("no instance loaded");
+        Result<Solution> parsed = parse_paths(paths_text, instance->grid());
+        if (!parsed.is_ok()) return status_object(parsed.status());
+        const Violation v = validate_solution(*instance, parsed.value());
+        val out = status_object(Status::ok());
+        out.set("valid", v.ok());
+        out.set("violation", v.message);
+        out.set("paths", packed_paths(parsed.value()));
+        out.set("conflicts", conflict_array(find_conflicts(*instance, parsed.value(), max_conflicts)));
+        return out;
+    }
+
+private:
+    BrowserClock clock_;
+    Session session_;
+};
+
+/// The names front ends offer: {initialSolvers, strategies, replanners, acceptances}.
+val option_names() {
+    val out = val::object();
+    out.set("initialSolvers", string_array(initial_solver_names()));
+    out.set("strategies", string_array(strategy_names()));
+    out.set("replanners", string_array(replanner_names()));
+    out.set("acceptances", string_array(acceptance_names()));
+    return out;
+}
+
+/// lnslab's own instances in maps/: [{map, scenario, agents}].
+val bundled_scene_list() {
+    val out = val::array();
+    for (const Scene& scene : bundled_scenes()) {
+        val item = val::object();
+        item.set("map", std::string(scene.map));
+        item.set("scenario", std::string(scene.scenario));
+        item.set("agents", scene.agents);
+        out.call<void>("push", item);
+    }
+    return out;
+}
+
+/// A generated map as MovingAI text, as `lnslab gen map` makes it: {ok, message, mapText} from
+/// {type: empty|random|warehouse, width, height, obstacles (percent), seed}.
+val generate_map(const val& o) {
+    const std::string type = has(o, "type") ? o["type"].as<std::string>() : "random";
+    double width = 32;
+    double height = 32;
+    double seed = 0;
+    double obstacles = 20.0;
+    for (const Status& s : {read_integer(o, "width", 1, kMaxMapSide, width), read_integer(o, "height", 1, kMaxMapSide, height),
+                            read_integer(o, "seed", 0, kMaxExactInteger, seed), read_number(o, "obstacles", obstacles)}) {
+        if (!s.is_ok()) return status_object(s);
+    }
+    Rng rng(static_cast<std::uint64_t>(seed));
+    Result<Grid> grid = type == "empty"    ? generate_empty_map(static_cast<int>(width), static_cast<int>(height))
+                        : type == "random" ? generate_random_map(static_cast<int>(width), static_cast<int>(height), obstacles, rng)
+                        : type == "warehouse" ? generate_warehouse_map(WarehouseLayout{})
+                                              : Result<Grid>(Status::error("unknown map type '" + type + "'"));
+    if (!grid.is_ok()) return status_object(grid.status());
+    val out = status_object(Status::ok());
+    out.set("mapText", write_map(grid.value()));
+    return out;
+}
+
+/// A random scenario of `agents` agents on a map, as `lnslab gen scen --seed` makes it:
+/// {ok, message, scenText}. `map_name` is written into each line (the map's file name).
+val generate_scenario_text(const std::string& map_text, const std::string& map_name, int agents, double seed) {
+    Result<Grid> grid = parse_map(map_text);
+    if (!grid.is_ok()) return status_object(grid.status());
+    if (!(seed >= 0 && seed <= kMaxExactInteger) || std::floor(seed) != seed) {
+        return error_object("seed must be a whole number >= 0");
+    }
+    Rng rng(static_cast<std::uint64_t>(seed));
+    Result<std::vector<ScenarioEntry>> entries = generate_scenario(grid.value(), map_name, agents, rng);
+    if (!entries.is_ok()) return status_object(entries.status());
+    val out = status_object(Status::ok());
+    out.set("scenText", write_scenario(entries.value()));
+    return out;
+}
+
+EMSCRIPTEN_BINDINGS(lnslab) {
+    emscripten::class_<WebSession>("Session")
+        .constructor<>()
+        .function("load", &WebSession::load)
+        .function("configure", &WebSession::configure)
+        .function("start", &WebSession::start)
+        .function("startFrom", &WebSession::start_from)
+        .function("step", &WebSession::step)
+        .function("step", &WebSession::step_capped)
+        .function("paths", &WebSession::paths)
+        .function("lastReplacedPaths", &WebSession::last_replaced_paths)
+        .function("curve", &WebSession::curve)
+        .function("curve", &WebSession::curve_from)
+        .function("stats", &WebSession::stats)
+        .function("agentDelays", &WebSession::agent_delays)
+        .function("instance", &WebSession::instance)
+        .function("exportPaths", &WebSession::export_paths)
+        .function("solutionHash", &WebSession::solution_hash_hex)
+        .function("validate", &WebSession::validate)
+        .function("conflicts", &WebSession::conflicts)
+        .function("inspectPaths", &WebSession::inspect_paths);
+    emscripten::function("optionNames", &option_names);
+    emscripten::function("bundledScenes", &bundled_scene_list);
+    emscripten::function("generateMap", &generate_map);
+    emscripten::function("generateScenario", &generate_scenario_text);
+}
+
+}  // namespace lnslab::wasm
