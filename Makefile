@@ -3,7 +3,7 @@ SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 export NODE_PATH := /usr/share/nodejs
 
-.PHONY: all deps deps-native build demo bench test test-native test-sanitize test-wasm clean
+.PHONY: all deps deps-native build demo bench test test-native test-sanitize test-wasm web serve test-web bench-wasm bench-fps npm clean
 
 all: build
 
@@ -31,8 +31,8 @@ bench: build
 	node bench/summarize.mjs build/bench/results.json > build/bench/summary.md
 	cat build/bench/summary.md
 
-# Every test: native Release, native Debug with sanitizers, and the WebAssembly build.
-test: deps test-native test-sanitize test-wasm
+# Every test: native Release, native Debug with sanitizers, the WebAssembly build, the page.
+test: deps test-native test-sanitize test-wasm test-web
 
 test-native:
 	cmake --preset native >/dev/null
@@ -48,6 +48,34 @@ test-wasm:
 	cmake --preset wasm >/dev/null
 	cmake --build --preset wasm -j $(JOBS)
 	ctest --preset wasm -j $(JOBS)
+
+# The page and the wasm module in build/web, with lnslab's instances and, when on disk, the
+# MovingAI benchmark ($$LNSLAB_MAPS, default ../shared/maps).
+web:
+	cmake --preset wasm >/dev/null
+	cmake --build --preset wasm -j $(JOBS)
+	node scripts/build-web.mjs build/web
+
+# Serves build/web on http://127.0.0.1:$${PORT:-8080}/.
+serve: web
+	node scripts/serve.mjs build/web
+
+# The page's npm packages (playwright-core for the browser tests), exactly as locked.
+npm: node_modules/.package-lock.json
+node_modules/.package-lock.json: package.json package-lock.json
+	npm ci --no-audit --no-fund
+
+# Node (wasm module against the native CLI) and headless Chromium (the page) tests.
+test-web: build web npm
+	LNSLAB_CLI=build/native/native/lnslab LNSLAB_WEB=build/web node --test web/tests/
+
+# Iterations per second of the wasm module under Node and of the native CLI, same initial solution.
+bench-wasm: build web
+	nice -n 10 node bench/wasm_vs_native.mjs build/native/native/lnslab build/web
+
+# The page's frame rate while solving and animating den520d with 700 agents (headless Chromium).
+bench-fps: web npm
+	node web/tests/frame_rate.mjs build/web
 
 clean:
 	rm -rf build

@@ -262,6 +262,16 @@ public:
         return packed_paths(lns != nullptr ? lns->last_replaced_paths() : std::span<const Path>());
     }
 
+    /// The current paths of the last neighborhood, packed, in the order of lastNeighborhood (its
+    /// new paths when the last iteration was accepted, the unchanged ones otherwise).
+    val neighborhood_paths() const {
+        const Lns* lns = session_.search();
+        if (lns == nullptr) return packed_paths({});
+        std::vector<Path> paths;
+        for (const int agent : lns->last_neighborhood()) paths.push_back(lns->solution()[static_cast<std::size_t>(agent)]);
+        return packed_paths(paths);
+    }
+
     /// Curve points from index `first` on (see the top of this file).
     val curve_from(int first) const {
         std::vector<double> flat;
@@ -394,10 +404,10 @@ val option_names() {
     return out;
 }
 
-/// lnslab's own instances in maps/: [{map, scenario, agents}].
-val bundled_scene_list() {
+// `scenes` as [{map, scenario, agents}].
+val scene_list(std::span<const Scene> scenes) {
     val out = val::array();
-    for (const Scene& scene : bundled_scenes()) {
+    for (const Scene& scene : scenes) {
         val item = val::object();
         item.set("map", std::string(scene.map));
         item.set("scenario", std::string(scene.scenario));
@@ -406,6 +416,13 @@ val bundled_scene_list() {
     }
     return out;
 }
+
+/// lnslab's own instances in maps/: [{map, scenario, agents}].
+val bundled_scene_list() { return scene_list(bundled_scenes()); }
+
+/// The per-iteration benchmark scenes on the paper's maps (e.g. den520d with 700 agents):
+/// [{map, scenario, agents}].
+val benchmark_scene_list() { return scene_list(benchmark_scenes()); }
 
 /// A generated map as MovingAI text, as `lnslab gen map` makes it: {ok, message, mapText} from
 /// {type: empty|random|warehouse, width, height, obstacles (percent), seed}.
@@ -457,6 +474,7 @@ EMSCRIPTEN_BINDINGS(lnslab) {
         .function("step", &WebSession::step_capped)
         .function("paths", &WebSession::paths)
         .function("lastReplacedPaths", &WebSession::last_replaced_paths)
+        .function("neighborhoodPaths", &WebSession::neighborhood_paths)
         .function("curve", &WebSession::curve)
         .function("curve", &WebSession::curve_from)
         .function("stats", &WebSession::stats)
@@ -469,6 +487,7 @@ EMSCRIPTEN_BINDINGS(lnslab) {
         .function("inspectPaths", &WebSession::inspect_paths);
     emscripten::function("optionNames", &option_names);
     emscripten::function("bundledScenes", &bundled_scene_list);
+    emscripten::function("benchmarkScenes", &benchmark_scene_list);
     emscripten::function("generateMap", &generate_map);
     emscripten::function("generateScenario", &generate_scenario_text);
 }
