@@ -50,6 +50,12 @@ function clearError() {
   $('error').hidden = true;
 }
 
+// Writes only changes: an unchanged write still costs a style recalculation.
+function setText(id, text) {
+  const element = $(id);
+  if (element.textContent !== text) element.textContent = text;
+}
+
 function setStatus(text) {
   $('status').textContent = text;
 }
@@ -217,6 +223,7 @@ async function loadInstance() {
 // ---- search ---------------------------------------------------------------------------------
 
 function resetSearchView() {
+  latestProgress = null;
   app.curve = [];
   app.stats = null;
   app.inspected = false;
@@ -293,9 +300,14 @@ async function resetSearch() {
   await loadInstance();
 }
 
+// Progress arrives every few milliseconds; the map takes it at once, counters and charts at most
+// every UI_INTERVAL_MS (redrawing them is what would cost frames).
+const UI_INTERVAL_MS = 150;
+let latestProgress = null;
+let progressShownAt = 0;
+
 function showProgress(message) {
-  const { report, stats } = message;
-  app.stats = stats;
+  app.stats = message.stats;
   app.curve.push(...unpackCurve(message.curve));
   if (message.paths) {
     const paths = unpackPaths(message.paths);
@@ -306,23 +318,32 @@ function showProgress(message) {
     agents: message.neighborhood,
     oldPaths: unpackPaths(message.oldPaths),
     newPaths: unpackPaths(message.newPaths),
-    accepted: report.lastAccepted,
+    accepted: message.report.lastAccepted,
   });
-  $('iterations').textContent = stats.iterations.toLocaleString('en');
-  $('rate').textContent = stats.coreTimeMs > 0 ? Math.round(stats.iterationsPerSecond).toLocaleString('en') : '–';
-  $('delay').textContent = stats.delay.toLocaleString('en');
-  $('sum-of-costs').textContent = stats.sumOfCosts.toLocaleString('en');
-  $('accepted').textContent = stats.iterations > 0 ? `${((100 * stats.acceptedIterations) / stats.iterations).toFixed(1)} %` : '–';
-  $('core-time').textContent = `${(stats.coreTimeMs / 1000).toFixed(2)} s`;
-  $('initial-delay').textContent = stats.initialDelay.toLocaleString('en');
-  $('auc').textContent = stats.areaUnderCurve.toFixed(1);
+  latestProgress = message;
+  if (performance.now() - progressShownAt >= UI_INTERVAL_MS || !['running'].includes(app.phase)) showCounters();
+}
+
+function showCounters() {
+  if (!latestProgress) return;
+  const { report, stats, neighborhood } = latestProgress;
+  latestProgress = null;
+  progressShownAt = performance.now();
+  setText('iterations', stats.iterations.toLocaleString('en'));
+  setText('rate', stats.coreTimeMs > 0 ? Math.round(stats.iterationsPerSecond).toLocaleString('en') : '–');
+  setText('delay', stats.delay.toLocaleString('en'));
+  setText('sum-of-costs', stats.sumOfCosts.toLocaleString('en'));
+  setText('accepted', stats.iterations > 0 ? `${((100 * stats.acceptedIterations) / stats.iterations).toFixed(1)} %` : '–');
+  setText('core-time', `${(stats.coreTimeMs / 1000).toFixed(2)} s`);
+  setText('initial-delay', stats.initialDelay.toLocaleString('en'));
+  setText('auc', stats.areaUnderCurve.toFixed(1));
   if (stats.iterations > 0) {
-    const agents = Array.from(message.neighborhood);
+    const agents = Array.from(neighborhood);
     const shown = agents.length > 12 ? `${agents.slice(0, 12).join(', ')}, …` : agents.join(', ');
-    $('neighborhood').textContent = agents.length === 0
+    setText('neighborhood', agents.length === 0
       ? `Iteration ${stats.iterations}: ${report.lastStrategy} found no neighborhood.`
       : `Iteration ${stats.iterations}: ${report.lastStrategy} chose ${agents.length} agents (${shown}); ` +
-        (report.lastAccepted ? 'their new paths were accepted.' : 'no cheaper paths, kept the old ones.');
+        (report.lastAccepted ? 'their new paths were accepted.' : 'no cheaper paths, kept the old ones.'));
   }
   drawCharts();
 }
@@ -550,6 +571,7 @@ function wireControls() {
 let lastFrame = performance.now();
 let shownLabel = '';
 function frame(now) {
+  if (latestProgress && now - progressShownAt >= UI_INTERVAL_MS) showCounters();
   playback.tick(Math.min(0.1, (now - lastFrame) / 1000));
   lastFrame = now;
   mapView.setTime(playback.time);
@@ -560,8 +582,8 @@ function frame(now) {
     $('time-label').textContent = label;
     $('scrubber').max = playback.end;
   }
-  $('scrubber').value = playback.time;
-  $('play').textContent = playback.playing ? 'Pause' : 'Play';
+  if (Math.abs(Number($('scrubber').value) - playback.time) > 0.01) $('scrubber').value = playback.time;
+  setText('play', playback.playing ? 'Pause' : 'Play');
   requestAnimationFrame(frame);
 }
 

@@ -258,7 +258,7 @@ export class CompareView {
       tr.insertCell().innerHTML = `<span class="swatch" style="background:${seriesColor(run.k)}"></span> ${label(run.row)}`;
       const cells = [
         [s ? s.delay.toLocaleString('en') : '–', final ? place('delay', s.delay) : ''],
-        [s ? (s.areaUnderCurve / 1e4).toFixed(3) : '–', final ? place('areaUnderCurve', s.areaUnderCurve) : ''],
+        [s ? (s.areaUnderCurve / 1e4).toPrecision(4) : '–', final ? place('areaUnderCurve', s.areaUnderCurve) : ''],
         [s ? s.iterations.toLocaleString('en') : '–', ''],
         [s ? Math.round(s.iterationsPerSecond).toLocaleString('en') : '–', ''],
       ];

@@ -33,6 +33,10 @@ export class MapView {
     this.options = { starts: false, goals: true, teaching: true };
     this.colors = [];
     this.dirty = true;
+    // The map, goals and starts at the current view, redrawn only when the view changes: with
+    // hundreds of agents, markers are most of a frame's drawing.
+    this.underlay = document.createElement('canvas');
+    this.underlayKey = '';
     this.listen();
     new ResizeObserver(() => {
       this.dirty = true;
@@ -51,8 +55,11 @@ export class MapView {
       const rgb = instance.cells[v] ? FREE : BLOCKED;
       image.data.set([rgb[0], rgb[1], rgb[2], 255], v * 4);
     }
-    this.background = new OffscreenCanvas(instance.width, instance.height);
+    this.background = document.createElement('canvas');
+    this.background.width = instance.width;
+    this.background.height = instance.height;
     this.background.getContext('2d').putImageData(image, 0, 0);
+    this.underlayKey = '';
     this.fit();
   }
 
@@ -157,23 +164,42 @@ export class MapView {
     }
     if (!this.dirty) return;
     this.dirty = false;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (!this.instance) {
+      ctx.fillStyle = '#e9ebee';
+      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      return;
+    }
+    this.drawUnderlay(dpr);
+    ctx.drawImage(this.underlay, 0, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = '#e9ebee';
-    ctx.fillRect(0, 0, width, height);
-    if (!this.instance) return;
-    const { instance, scale } = this;
-    ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(this.background, this.offsetX, this.offsetY, instance.width * scale, instance.height * scale);
-    if (this.options.goals) this.drawMarkers(instance.goals, 'goal');
-    if (this.options.starts) this.drawMarkers(instance.starts, 'start');
     const teaching = this.options.teaching ? this.teaching : null;
     if (teaching) this.drawTeachingPaths(teaching);
     if (this.paths) this.drawAgents(teaching);
     this.drawConflicts();
   }
 
-  drawMarkers(vertices, kind) {
-    const { ctx, scale } = this;
+  // Renders the map and the chosen markers into the underlay unless the view is unchanged.
+  drawUnderlay(dpr) {
+    const { canvas, instance, scale, underlay } = this;
+    const key = [canvas.width, canvas.height, dpr, scale, this.offsetX, this.offsetY, this.options.goals, this.options.starts, this.background].join();
+    if (key === this.underlayKey && this.underlayInstance === instance) return;
+    this.underlayKey = key;
+    this.underlayInstance = instance;
+    underlay.width = canvas.width;
+    underlay.height = canvas.height;
+    const ctx = underlay.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.fillStyle = '#e9ebee';
+    ctx.fillRect(0, 0, canvas.clientWidth, canvas.clientHeight);
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(this.background, this.offsetX, this.offsetY, instance.width * scale, instance.height * scale);
+    if (this.options.goals) this.drawMarkers(ctx, instance.goals, 'goal');
+    if (this.options.starts) this.drawMarkers(ctx, instance.starts, 'start');
+  }
+
+  drawMarkers(ctx, vertices, kind) {
+    const { scale } = this;
     const size = Math.max(1, scale * (kind === 'goal' ? 0.5 : 0.7));
     ctx.lineWidth = Math.max(1, scale * 0.12);
     for (let i = 0; i < vertices.length; ++i) {
