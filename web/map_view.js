@@ -97,6 +97,8 @@ export class MapView {
   fit() {
     if (!this.instance) return;
     const { clientWidth: w, clientHeight: h } = this.canvas;
+    this.fitPending = w === 0 || h === 0;  // hidden: fit once it shows
+    if (this.fitPending) return;
     this.scale = Math.max(0.05, Math.min(w / this.instance.width, h / this.instance.height) * 0.98);
     this.offsetX = (w - this.instance.width * this.scale) / 2;
     this.offsetY = (h - this.instance.height * this.scale) / 2;
@@ -157,6 +159,8 @@ export class MapView {
     const dpr = window.devicePixelRatio || 1;
     const width = canvas.clientWidth;
     const height = canvas.clientHeight;
+    if (width === 0 || height === 0) return;  // hidden (another view is showing)
+    if (this.fitPending) this.fit();
     if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
       canvas.width = Math.round(width * dpr);
       canvas.height = Math.round(height * dpr);
