@@ -609,6 +609,7 @@ async function main() {
   fillSelect($('accept'), hello.options.acceptances, solver.accept ?? 'strict');
   if (solver.neighborhoodSize) $('neighborhood-size').value = solver.neighborhoodSize;
   if (solver.budget) $('budget').value = solver.budget;
+  if (solver.initTimeLimit) $('init-time-limit').value = solver.initTimeLimit;
   if (solver.pace) $('pace').value = solver.pace;
   if (hash.seed !== undefined) $('seed').value = hash.seed;
   if (hash.compareBudget) $('compare-budget').value = hash.compareBudget;

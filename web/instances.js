@@ -52,7 +52,7 @@ export async function resolveTexts({ manifest, map, scen, agents, files, client 
     const made = await client.request('generateMap', { options: map });
     if (!made.ok) throw new Error(made.message);
     mapText = made.mapText;
-    mapFile = 'generated.map';
+    mapFile = mapFileName(map);
   } else {
     if (!files.map || files.map.name !== map.name) throw new Error(`open the map file ${map.name} first`);
     mapText = files.map.text;

@@ -1,7 +1,7 @@
 // Share and export: the URL hash (instance, agents, seed, configuration, compare rows), the
 // equivalent `lnslab solve` command line, and downloads of the solution and the curve.
 
-const SOLVER_KEYS = { init: 'init', replan: 'replan', strategy: 'strategy', m: 'neighborhoodSize', accept: 'accept', budget: 'budget', pace: 'pace' };
+const SOLVER_KEYS = { init: 'init', initlimit: 'initTimeLimit', replan: 'replan', strategy: 'strategy', m: 'neighborhoodSize', accept: 'accept', budget: 'budget', pace: 'pace' };
 
 /** The map source as text: bundled:NAME, movingai:NAME, gen:TYPE:W:H:OBSTACLES:SEED, file:NAME. */
 export function mapSpecText(map) {
