@@ -113,7 +113,6 @@ const handlers = {
     return report.ok ? { ok: true, progress: progressMessage(report, true) } : report;
   },
   exportPaths: () => ({ ok: true, text: session.exportPaths(), hash: session.solutionHash() }),
-  conflicts: () => ({ ok: true, conflicts: session.conflicts(MAX_CONFLICTS) }),
 };
 
 self.onmessage = async ({ data }) => {
@@ -128,7 +127,14 @@ self.onmessage = async ({ data }) => {
     post({ ...rest, id: data.id, type: 'reply' });
     if (progress) post(progress);
   } catch (error) {
-    // A bug (the core reports its own errors as {ok: false}); never leave the page waiting.
-    post({ id: data.id, type: 'reply', ok: false, message: `solver error: ${error.message ?? error}` });
+    // Out of memory, or a bug (the core reports its own errors as {ok: false}); either way the
+    // module is unusable now, and the page must not be left waiting. Reset starts a new worker.
+    const text = String(error.message ?? error);
+    // The core throws nothing itself: a thrown number is a C++ exception pointer, in practice
+    // std::bad_alloc; Emscripten reports a failed memory growth as "OOM".
+    const message = typeof error === 'number' || /OOM|out of memory/i.test(text)
+      ? 'out of memory: the instance needs more memory than the browser gives (try fewer agents), then Reset'
+      : `solver error: ${text}`;
+    post({ id: data.id, type: 'reply', ok: false, message });
   }
 };

@@ -75,6 +75,7 @@ for (const c of cases) {
     assert.equal(report.sumOfCosts, native.final.sum_of_costs);
     assert.equal(session.solutionHash(), native.solution_hash);
     assert.deepEqual(session.validate(), { ok: true, message: '' });
+    assert.equal(session.conflicts(10).length, 0);
   });
 }
 
