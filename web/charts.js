@@ -15,10 +15,13 @@ function niceStep(range, targetTicks) {
   return 10 * power;
 }
 
-function formatTick(value) {
+// A tick label with as many decimals as the tick step needs.
+function formatTick(value, step) {
   if (Math.abs(value) >= 1e6) return `${(value / 1e6).toFixed(1)}M`;
   if (Math.abs(value) >= 1e4) return `${(value / 1e3).toFixed(0)}k`;
-  return Number.isInteger(value) ? String(value) : value.toFixed(1);
+  let decimals = 0;
+  while (decimals < 8 && Math.abs(step * 10 ** decimals - Math.round(step * 10 ** decimals)) > 1e-6) decimals += 1;
+  return value.toFixed(decimals);
 }
 
 export class StepChart {
@@ -101,7 +104,7 @@ export class StepChart {
       ctx.moveTo(sx(x), top);
       ctx.lineTo(sx(x), top + plotH);
       ctx.stroke();
-      ctx.fillText(formatTick(x), sx(x), top + plotH + 3);
+      ctx.fillText(formatTick(x, xStep), sx(x), top + plotH + 3);
     }
     const yStep = niceStep(yMax - yMin, Math.max(2, Math.floor(plotH / 30)));
     ctx.textAlign = 'right';
@@ -111,7 +114,7 @@ export class StepChart {
       ctx.moveTo(left, sy(y));
       ctx.lineTo(left + plotW, sy(y));
       ctx.stroke();
-      ctx.fillText(formatTick(y), left - 4, sy(y));
+      ctx.fillText(formatTick(y, yStep), left - 4, sy(y));
     }
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';

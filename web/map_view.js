@@ -233,20 +233,24 @@ export class MapView {
     ctx.stroke();
   }
 
-  drawTeachingPaths({ agents, oldPaths, newPaths }) {
+  // New paths solid in the agents' colours, the old ones dashed on top so both stay visible where
+  // they coincide. Rejected: only the kept paths, dashed in the agents' colours.
+  drawTeachingPaths({ agents, oldPaths, newPaths, accepted }) {
     const { ctx, scale } = this;
+    const dash = [Math.max(2, scale * 0.4), Math.max(2, scale * 0.3)];
     ctx.lineCap = 'round';
     ctx.lineJoin = 'round';
-    ctx.setLineDash([Math.max(2, scale * 0.4), Math.max(2, scale * 0.3)]);
-    ctx.lineWidth = Math.max(1.5, scale * 0.18);
-    ctx.strokeStyle = 'rgba(90, 90, 90, 0.85)';
-    for (let k = 0; k < oldPaths.count; ++k) this.drawPolyline(oldPaths, k);
-    ctx.setLineDash([]);
+    ctx.setLineDash(accepted ? [] : dash);
     ctx.lineWidth = Math.max(2, scale * 0.26);
     for (let k = 0; k < newPaths.count; ++k) {
       ctx.strokeStyle = this.colors[agents[k]];
       this.drawPolyline(newPaths, k);
     }
+    ctx.setLineDash(dash);
+    ctx.lineWidth = Math.max(1.5, scale * 0.12);
+    ctx.strokeStyle = 'rgba(40, 40, 40, 0.9)';
+    for (let k = 0; k < oldPaths.count; ++k) this.drawPolyline(oldPaths, k);
+    ctx.setLineDash([]);
   }
 
   drawAgents(teaching) {
