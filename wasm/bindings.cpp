@@ -168,6 +168,7 @@ Result<SessionConfig> config_from(const val& o) {
         if (!s.is_ok()) return s;
     }
     if (has(o, "clock")) {
+        if (!o["clock"].isString()) return Status::error("clock must be a string");
         clock = o["clock"].as<std::string>();
         if (clock != "core" && clock != "wall") return Status::error("unknown clock '" + clock + "'");
     }
@@ -427,6 +428,7 @@ val benchmark_scene_list() { return scene_list(benchmark_scenes()); }
 /// A generated map as MovingAI text, as `lnslab gen map` makes it: {ok, message, mapText} from
 /// {type: empty|random|warehouse, width, height, obstacles (percent), seed}.
 val generate_map(const val& o) {
+    if (has(o, "type") && !o["type"].isString()) return error_object("type must be a string");
     const std::string type = has(o, "type") ? o["type"].as<std::string>() : "random";
     double width = 32;
     double height = 32;
