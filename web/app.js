@@ -291,7 +291,8 @@ async function stepSearch() {
   if (app.phase === 'running' || app.phase === 'starting' || app.phase === 'finished' || app.inspected) return;
   if (!(await ensureStarted())) return;
   const reply = await app.client.request('stepOnce');
-  if (!reply.ok) showError(reply.message);
+  if (reply.ok) setStatus('One iteration done; paused.');
+  else showError(reply.message);
   updateButtons();
 }
 
