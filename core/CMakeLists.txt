@@ -3,6 +3,7 @@ add_library(lnslab_core STATIC
   src/agent_set.cpp
   src/collision_graph.cpp
   src/collision_table.cpp
+  src/conflicts.cpp
   src/distance_table.cpp
   src/generators.cpp
   src/grid.cpp

@@ -13,6 +13,7 @@ include(GoogleTest)
 add_executable(lnslab_tests
   colliding_scenes.cpp
   collision_table_test.cpp
+  conflicts_test.cpp
   distance_table_test.cpp
   generators_test.cpp
   lacam2_test.cpp
@@ -22,6 +23,7 @@ add_executable(lnslab_tests
   map_format_test.cpp
   metrics_test.cpp
   neighborhood_test.cpp
+  option_names_test.cpp
   path_table_test.cpp
   pbs_test.cpp
   paths_format_test.cpp

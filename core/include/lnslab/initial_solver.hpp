@@ -46,4 +46,7 @@ std::optional<InitialSolverKind> parse_initial_solver(std::string_view name);
 Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng, const Deadline& deadline,
                      Solution& solution, InitialSolveStats& stats);
 
+/// Command-line names of every initial solver, in the order front ends should list them.
+std::vector<std::string_view> initial_solver_names();
+
 }  // namespace lnslab
