@@ -16,7 +16,7 @@ struct SolveOptions {
     std::string scenario_path;
     int agents = 0;
     std::uint64_t seed = 0;
-    std::string init = "pp";
+    std::string init = "lns2";
     std::string init_paths;
     double init_time_limit = 10.0;
     std::string strategy = "adaptive";

@@ -604,10 +604,10 @@ async function main() {
   app.manifest = manifest;
   const hash = decodeHash(location.hash);
   const solver = hash.solver;
-  fillSelect($('init'), hello.options.initialSolvers, solver.init ?? 'pp');
+  fillSelect($('init'), hello.options.initialSolvers, solver.init ?? 'lns2');
   fillSelect($('replan'), hello.options.replanners, solver.replan ?? 'pp');
   fillSelect($('strategy'), hello.options.strategies, solver.strategy ?? 'adaptive');
-  fillSelect($('accept'), hello.options.acceptances, solver.accept ?? 'strict');
+  fillSelect($('accept'), hello.options.acceptances, solver.accept ?? 'non-worsening');
   if (solver.neighborhoodSize) $('neighborhood-size').value = solver.neighborhoodSize;
   if (solver.budget) $('budget').value = solver.budget;
   if (solver.initTimeLimit) $('init-time-limit').value = solver.initTimeLimit;

@@ -20,7 +20,7 @@ namespace lnslab {
 
 /// Everything a session needs to know besides the instance.
 struct SessionConfig {
-    InitialSolverKind initial_solver = InitialSolverKind::kPrioritized;
+    InitialSolverKind initial_solver = InitialSolverKind::kLns2;  ///< PP when its first order works, else repair
     double initial_time_limit = 10.0;  ///< seconds for the initial solver
     LnsOptions lns;                    ///< strategy, replanner, M, acceptance, limits (its seed is ignored)
     std::uint64_t seed = 0;            ///< seeds both the initial solver and the LNS (separate streams)
