@@ -30,8 +30,9 @@ void sipp_plan(benchmark::State& state, const LoadedScene* scene) {
         table.insert(agent, scene->initial[static_cast<std::size_t>(agent)]);
         state.ResumeTiming();
     }
-    state.counters["expansions"] =
-        static_cast<double>(sipp.stats().expansions) / static_cast<double>(std::max<std::int64_t>(1, sipp.stats().calls));
+    const double calls = static_cast<double>(std::max<std::int64_t>(1, sipp.stats().calls));
+    state.counters["expansions"] = static_cast<double>(sipp.stats().expansions) / calls;
+    state.counters["reopened"] = static_cast<double>(sipp.stats().reopened) / calls;
 }
 
 }  // namespace

@@ -16,7 +16,7 @@
 #include "lnslab/validator.hpp"
 
 namespace {
-constexpr unsigned long long kGoldenHash = 0x221ae170d06d3298ULL;
+constexpr unsigned long long kGoldenHash = 0x0901872af9a0dd31ULL;
 constexpr unsigned long long kGoldenLacam2Hash = 0x18d56011169c615fULL;
 }
 

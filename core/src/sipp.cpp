@@ -31,6 +31,7 @@ void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, i
         // so a span can be expanded before its earliest arrival is known.
         node.arrival = arrival;
         node.parent = parent;
+        stats_.reopened += node.closed ? 1 : 0;
         node.closed = false;
         open_.push({f, h, arrival, n});
         return;

@@ -20,6 +20,7 @@ struct PlannerStats {
     std::int64_t calls = 0;
     std::int64_t expansions = 0;
     std::int64_t generated = 0;
+    std::int64_t reopened = 0;  ///< expanded states reached again earlier (SIPP only)
 };
 
 /// Optimal single-agent planner over safe intervals.
@@ -61,13 +62,14 @@ private:
         std::int32_t node;
     };
     // Least f first; among equal f the state nearer the goal (where f = t + h this is the later
-    // arrival, the usual depth-first tie break; where f is the goal's earliest finish it heads for
-    // the goal instead of for late arrivals), then the later arrival, then the older node.
+    // arrival, the usual depth-first tie break), then the earlier arrival (which matters only where
+    // f is the goal's earliest finish: it makes a span's first expansion use its earliest arrival,
+    // so reopening stays rare), then the older node.
     struct OpenOrder {
         bool operator()(const OpenEntry& a, const OpenEntry& b) const {
             if (a.f != b.f) return a.f < b.f;
             if (a.h != b.h) return a.h < b.h;
-            if (a.arrival != b.arrival) return a.arrival > b.arrival;
+            if (a.arrival != b.arrival) return a.arrival < b.arrival;
             return a.node < b.node;
         }
     };
