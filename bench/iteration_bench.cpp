@@ -57,8 +57,10 @@ void register_iteration_benchmarks(const std::vector<LoadedScene>& scenes) {
                 for (const int size : {4, 8, 16, 25, 32}) {
                     const std::string name = "lns_iteration/" + scene.label + "/" + std::string(replanner_name(replanner)) +
                                              "/" + std::string(strategy_name(strategy)) + "/" + std::to_string(size);
+                    // At least a second each, so the improvement counters average many neighborhoods.
                     benchmark::RegisterBenchmark(name.c_str(), lns_iteration, &scene, replanner, strategy, size)
-                        ->Unit(benchmark::kMicrosecond);
+                        ->Unit(benchmark::kMicrosecond)
+                        ->MinTime(1.0);
                 }
             }
         }
