@@ -19,7 +19,7 @@ struct SolveOptions {
     std::string init = "lns2";
     std::string init_paths;
     double init_time_limit = 10.0;
-    std::string strategy = "adaptive";
+    std::string strategy = "random-walk-prob";
     int neighborhood_size = 8;
     double time_limit = 60.0;
     bool time_limit_given = false;

@@ -606,7 +606,7 @@ async function main() {
   const solver = hash.solver;
   fillSelect($('init'), hello.options.initialSolvers, solver.init ?? 'lns2');
   fillSelect($('replan'), hello.options.replanners, solver.replan ?? 'pp');
-  fillSelect($('strategy'), hello.options.strategies, solver.strategy ?? 'adaptive');
+  fillSelect($('strategy'), hello.options.strategies, solver.strategy ?? 'random-walk-prob');
   fillSelect($('accept'), hello.options.acceptances, solver.accept ?? 'non-worsening');
   if (solver.neighborhoodSize) $('neighborhood-size').value = solver.neighborhoodSize;
   if (solver.budget) $('budget').value = solver.budget;

@@ -45,7 +45,7 @@ enum class ReplannerKind {
 
 /// Settings of one LNS run.
 struct LnsOptions {
-    StrategyKind strategy = StrategyKind::kRandomWalk;
+    StrategyKind strategy = StrategyKind::kRandomWalkProb;
     StrategyOptions strategy_options;
     ReplannerKind replanner = ReplannerKind::kPrioritized;
     PbsOptions pbs;  ///< limits of each PBS call
