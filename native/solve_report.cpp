@@ -24,6 +24,21 @@ const char* stop_reason_name(StopReason reason) {
     return "unknown";
 }
 
+/// What the initial solver's attempt count means for `solver`, e.g. "3 priority orders".
+std::string attempts_text(const std::string& solver, int attempts) {
+    const char* plural = attempts == 1 ? "" : "s";
+    char buffer[64];
+    if (solver == "lns2") {
+        if (attempts == 0) return "first priority order worked";
+        std::snprintf(buffer, sizeof buffer, "%d repair iteration%s", attempts, plural);
+    } else if (solver == "lacam2") {
+        std::snprintf(buffer, sizeof buffer, "%d PIBT run%s", attempts, plural);
+    } else {
+        std::snprintf(buffer, sizeof buffer, "%d priority order%s", attempts, plural);
+    }
+    return buffer;
+}
+
 double per_second(std::int64_t count, double seconds) { return seconds > 0.0 ? static_cast<double>(count) / seconds : 0.0; }
 
 }  // namespace
@@ -37,7 +52,7 @@ void print_summary(const SolveReport& r) {
     std::printf("seed            %llu\n", static_cast<unsigned long long>(o.seed));
     std::printf("sum of dists    %lld\n", static_cast<long long>(r.instance.sum_of_distances()));
     if (!r.initial_status.is_ok()) {
-        std::printf("initial (%s)    failed after %.3f s: %s\n", o.init.c_str(), r.initial.seconds,
+        std::printf("initial         %s failed after %.3f s: %s\n", o.init.c_str(), r.initial.seconds,
                     r.initial_status.message().c_str());
         return;
     }
@@ -45,8 +60,8 @@ void print_summary(const SolveReport& r) {
     if (!o.init_paths.empty()) {
         std::printf("initial         delay %lld, read from %s\n", static_cast<long long>(initial_delay), o.init_paths.c_str());
     } else {
-        std::printf("initial (%s)    delay %lld in %.3f s (%d attempt%s", o.init.c_str(), static_cast<long long>(initial_delay),
-                    r.initial.seconds, r.initial.attempts, r.initial.attempts == 1 ? "" : "s");
+        std::printf("initial         %s, delay %lld in %.3f s (%s", o.init.c_str(), static_cast<long long>(initial_delay),
+                    r.initial.seconds, attempts_text(o.init, r.initial.attempts).c_str());
         if (r.initial.planner.calls > 0) {
             std::printf(", %.1f us per agent planned", 1e6 * r.initial.seconds / static_cast<double>(r.initial.planner.calls));
         }

@@ -3,7 +3,8 @@
 # markdown table of iterations per second and final delay. Runs are sequential (one core each).
 #   scripts/lns-table.sh [seconds=60] [strategies="random-walk random-walk-prob adaptive"] [sizes="8 16"]
 # Environment: LNSLAB_MAPS (default ../shared/maps), LNSLAB (default build/native/native/lnslab),
-# EXTRA (more lnslab solve flags, e.g. "--init lns2").
+# EXTRA (more lnslab solve flags, e.g. "--init lacam2"), CASES (map/agent pairs to run, e.g.
+# "den520d 700;Paris_1_256 550"; default the six below).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -14,7 +15,8 @@ lnslab="${LNSLAB:-build/native/native/lnslab}"
 out="$(mktemp -d)"
 echo "| map/agents | strategy | M | initial delay | final delay | iterations | iterations/s | AUC/1e4 |"
 echo "|---|---|---|---|---|---|---|---|"
-for case in "random-32-32-20 250" "warehouse-10-20-10-2-1 250" "ost003d 400" "den520d 700" "Paris_1_256 550" "empty-32-32 400"; do
+IFS=';' read -r -a cases <<< "${CASES:-random-32-32-20 250;warehouse-10-20-10-2-1 250;ost003d 400;den520d 700;Paris_1_256 550;empty-32-32 400}"
+for case in "${cases[@]}"; do
   set -- $case
   for strategy in $strategies; do
     for m in $sizes; do
