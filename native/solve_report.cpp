@@ -8,22 +8,6 @@ namespace {
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-std::string hex(std::uint64_t value) {
-    char buffer[17];
-    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
-    return buffer;
-}
-
-const char* stop_reason_name(StopReason reason) {
-    switch (reason) {
-        case StopReason::kRunning: return "running";
-        case StopReason::kTimeLimit: return "time limit";
-        case StopReason::kIterationLimit: return "iteration limit";
-        case StopReason::kOptimal: return "optimal";
-    }
-    return "unknown";
-}
-
 /// What the initial solver's attempt count means for `solver`, e.g. "3 priority orders".
 std::string attempts_text(const std::string& solver, int attempts) {
     const char* plural = attempts == 1 ? "" : "s";
@@ -70,7 +54,7 @@ void print_summary(const SolveReport& r) {
     if (r.lns != nullptr) {
         const Lns& lns = *r.lns;
         std::printf("lns             %s, M=%d, %s, %s; stopped by %s\n", o.strategy.c_str(), o.neighborhood_size,
-                    o.replan.c_str(), o.accept.c_str(), stop_reason_name(lns.stop_reason()));
+                    o.replan.c_str(), o.accept.c_str(), std::string(stop_reason_name(lns.stop_reason())).c_str());
         std::printf("iterations      %lld in %.2f s core (%.2f s wall): %.1f per second, %lld accepted\n",
                     static_cast<long long>(lns.iterations()), lns.core_time(), lns.wall_time(),
                     per_second(lns.iterations(), lns.core_time()), static_cast<long long>(lns.accepted_iterations()));
@@ -121,7 +105,7 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
         settings["clock"] = o.clock;
         settings["time_limit_s"] = std::isfinite(lns.options().time_limit) ? json(lns.options().time_limit) : json(nullptr);
         settings["max_iterations"] = o.max_iterations >= 0 ? json(o.max_iterations) : json(nullptr);
-        settings["stop_reason"] = stop_reason_name(lns.stop_reason());
+        settings["stop_reason"] = std::string(stop_reason_name(lns.stop_reason()));
         j["lns"] = settings;
     }
     if (r.solution != nullptr) {
@@ -147,7 +131,7 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
     }
     j["valid"] = r.violation != nullptr ? json(r.violation->ok()) : json(nullptr);
     if (r.violation != nullptr && !r.violation->ok()) j["validation_error"] = r.violation->message;
-    if (r.solution != nullptr) j["solution_hash"] = hex(solution_hash(*r.solution));
+    if (r.solution != nullptr) j["solution_hash"] = solution_hash_hex(*r.solution);
     return j;
 }
 

@@ -8,20 +8,12 @@
 #include "lnslab/lacam2.hpp"
 #include "lnslab/pibt.hpp"
 #include "lnslab/prioritized_planning.hpp"
+#include "lnslab/scenes.hpp"
 #include "lnslab/validator.hpp"
 #include "test_support.hpp"
 
 namespace lnslab {
 namespace {
-
-// A clock that moves forward a little every time it is read.
-class SteppingClock final : public Clock {
-public:
-    double now_seconds() const override { return now_ += 0.001; }
-
-private:
-    mutable double now_ = 0.0;
-};
 
 Solution solve_or_fail(const Instance& instance, std::uint64_t seed, InitialSolveStats& stats) {
     ManualClock clock;
@@ -109,8 +101,9 @@ TEST(Lacam2Pibt, FailsWhenConstraintsLeaveAnAgentNoVertex) {
 }
 
 TEST(Lacam2, SolvesTheFirst200AgentsOfEveryBenchmarkMap) {
-    for (const char* map : {"empty-32-32", "random-32-32-20", "warehouse-10-20-10-2-1", "ost003d", "den520d", "Paris_1_256"}) {
-        if (!testing::have_map_file(std::string(map) + "-random-1.scen")) GTEST_SKIP() << "benchmark maps not found";
+    for (const PaperMap& paper : paper_maps()) {
+        const std::string map(paper.map);
+        if (!testing::have_map_file(random_scenario_name(map, 1))) GTEST_SKIP() << "benchmark maps not found";
         Result<Instance> inst = testing::benchmark_instance(map, 1, 200);
         ASSERT_TRUE(inst.is_ok()) << map << ": " << inst.message();
         InitialSolveStats stats;
@@ -150,7 +143,7 @@ TEST(Lacam2, SolvesACorridorSwapThatDefeatsPrioritizedPlanning) {
     // the pocket and let the other pass.
     const Instance inst = testing::instance_from_rows({".....", "@@.@@"}, {{0, 0, 4, 0}, {4, 0, 0, 0}}).value();
     {
-        SteppingClock clock;
+        testing::SteppingClock clock;
         Rng rng(0);
         Solution solution;
         InitialSolveStats stats;
@@ -185,7 +178,7 @@ TEST(Lacam2, ReportsThatACorridorSwapWithoutPocketHasNoSolution) {
     // Two agents swapping the ends of a bare corridor: the search runs out of configurations
     // well before the time limit and says so.
     const Instance inst = testing::instance_from_rows({"...."}, {{0, 0, 3, 0}, {3, 0, 0, 0}}).value();
-    SteppingClock clock;
+    testing::SteppingClock clock;
     Rng rng(1);
     Solution solution = {Path{1}};
     InitialSolveStats stats;
@@ -215,7 +208,7 @@ Instance swap_beside_a_crowded_room() {
 
 TEST(Lacam2, StopsCleanlyAtTheTimeLimit) {
     const Instance inst = swap_beside_a_crowded_room();
-    SteppingClock clock;
+    testing::SteppingClock clock;
     Rng rng(2);
     Solution solution;
     InitialSolveStats stats;

@@ -6,20 +6,12 @@
 
 #include "lnslab/generators.hpp"
 #include "lnslab/prioritized_planning.hpp"
+#include "lnslab/scenes.hpp"
 #include "lnslab/validator.hpp"
 #include "test_support.hpp"
 
 namespace lnslab {
 namespace {
-
-// A clock that moves forward a little every time it is read.
-class SteppingClock final : public Clock {
-public:
-    double now_seconds() const override { return now_ += 0.001; }
-
-private:
-    mutable double now_ = 0.0;
-};
 
 // Solves with a clock that never moves: only success ends the search.
 Solution solve_or_fail(const Instance& instance, std::uint64_t seed, InitialSolveStats& stats,
@@ -54,8 +46,9 @@ Instance crowded_instance() {
 }
 
 TEST(Lns2, SolvesTheFirst200AgentsOfEveryBenchmarkMap) {
-    for (const char* map : {"empty-32-32", "random-32-32-20", "warehouse-10-20-10-2-1", "ost003d", "den520d", "Paris_1_256"}) {
-        if (!testing::have_map_file(std::string(map) + "-random-1.scen")) GTEST_SKIP() << "benchmark maps not found";
+    for (const PaperMap& paper : paper_maps()) {
+        const std::string map(paper.map);
+        if (!testing::have_map_file(random_scenario_name(map, 1))) GTEST_SKIP() << "benchmark maps not found";
         Result<Instance> inst = testing::benchmark_instance(map, 1, 200);
         ASSERT_TRUE(inst.is_ok()) << map << ": " << inst.message();
         InitialSolveStats stats;
@@ -107,7 +100,7 @@ TEST(Lns2, SucceedsWherePrioritizedPlanningFailsForEveryOrder) {
             .value();
     ASSERT_TRUE(every_order_fails(inst));
     for (std::uint64_t seed = 0; seed < 10; ++seed) {
-        SteppingClock clock;
+        testing::SteppingClock clock;
         Rng rng(seed);
         Solution solution;
         InitialSolveStats stats;
@@ -124,7 +117,7 @@ TEST(Lns2, ReportsTheCollidingPairsLeftWhenTheBudgetEnds) {
     // Two agents swapping ends of a corridor with no room to pass: unsolvable.
     const Instance inst = testing::instance_from_rows({"...."}, {{0, 0, 3, 0}, {3, 0, 0, 0}}).value();
     ASSERT_TRUE(every_order_fails(inst));
-    SteppingClock clock;
+    testing::SteppingClock clock;
     Rng rng(1);
     Solution solution;
     InitialSolveStats stats;

@@ -129,13 +129,7 @@ TEST(Pbs, RespectsTheNodeLimitAndTheCostLimit) {
 }
 
 TEST(Pbs, RespectsTheTimeCap) {
-    class TickingClock final : public Clock {
-    public:
-        double now_seconds() const override { return now_ += 0.01; }
-
-    private:
-        mutable double now_ = 0.0;
-    } clock;
+    testing::SteppingClock clock(0.01);
     const Instance inst = testing::instance_from_rows({".....", "@.@@@"}, {{0, 0, 4, 0}, {4, 0, 0, 0}}).value();
     PathTable table(inst.grid().cell_count());
     std::vector<Path> fresh(2);

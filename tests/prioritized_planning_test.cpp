@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "lnslab/prioritized_planning.hpp"
+#include "lnslab/scenes.hpp"
 #include "lnslab/validator.hpp"
 #include "test_support.hpp"
 
@@ -17,8 +18,9 @@ Solution solve_or_fail(const Instance& instance, std::uint64_t seed, InitialSolv
 }
 
 TEST(PrioritizedPlanning, SolvesTheFirstHundredAgentsOfEveryBenchmarkMap) {
-    for (const char* map : {"empty-32-32", "random-32-32-20", "warehouse-10-20-10-2-1", "ost003d", "den520d", "Paris_1_256"}) {
-        if (!testing::have_map_file(std::string(map) + "-random-1.scen")) GTEST_SKIP() << "benchmark maps not found";
+    for (const PaperMap& paper : paper_maps()) {
+        const std::string map(paper.map);
+        if (!testing::have_map_file(random_scenario_name(map, 1))) GTEST_SKIP() << "benchmark maps not found";
         Result<Instance> inst = testing::benchmark_instance(map, 1, 100);
         ASSERT_TRUE(inst.is_ok()) << map << ": " << inst.message();
         InitialSolveStats stats;
@@ -54,19 +56,10 @@ TEST(PrioritizedPlanning, RestartsWithNewOrdersUntilOneWorks) {
     }
 }
 
-// A clock that moves forward a little every time it is read.
-class SteppingClock final : public Clock {
-public:
-    double now_seconds() const override { return now_ += 0.001; }
-
-private:
-    mutable double now_ = 0.0;
-};
-
 TEST(PrioritizedPlanning, ReportsFailureWhenNoOrderWorks) {
     // Two agents swapping ends of a corridor with no room to pass: no order works.
     const Instance inst = testing::instance_from_rows({"...."}, {{0, 0, 3, 0}, {3, 0, 0, 0}}).value();
-    SteppingClock clock;
+    testing::SteppingClock clock;
     Rng rng(1);
     Solution solution;
     InitialSolveStats stats;

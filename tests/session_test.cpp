@@ -77,13 +77,7 @@ TEST(Session, StartsAndStepsDeterministically) {
 
 TEST(Session, StartFromAGivenSolutionAndBudgetsOfWallTime) {
     // A clock that advances 1 ms per reading: a 20 ms budget ends a step after a few iterations.
-    class TickingClock final : public Clock {
-    public:
-        double now_seconds() const override { return now_ += 0.001; }
-
-    private:
-        mutable double now_ = 0.0;
-    } clock;
+    testing::SteppingClock clock(0.001);
     Session first(clock);
     ASSERT_TRUE(first.load(kMap, kScen, 6).is_ok());
     ASSERT_TRUE(first.configure(config(-1)).is_ok());

@@ -21,6 +21,18 @@ CollisionTable table_of(const Instance& instance, const Solution& paths) {
     return table;
 }
 
+// Checks what every soft plan must be: trimmed, from start to goal by moves and waits, with the
+// collision count it claims.
+void expect_well_formed(const Instance& instance, int agent, const Solution& fixed, const Path& path, int collisions) {
+    ASSERT_EQ(static_cast<int>(path.size()) - 1, path_cost(path)) << "paths are trimmed";
+    ASSERT_EQ(path.front(), instance.agent(agent).start);
+    ASSERT_EQ(path.back(), instance.agent(agent).goal);
+    for (std::size_t t = 1; t < path.size(); ++t) {
+        ASSERT_TRUE(path[t] == path[t - 1] || instance.grid().adjacent(path[t - 1], path[t]));
+    }
+    ASSERT_EQ(collisions, testing::reference_collisions(fixed, path));
+}
+
 TEST(SoftSipp, AloneItTakesTheShortestPath) {
     const Instance inst = testing::instance_from_rows({"......", "@.@@@@"}, {{0, 0, 5, 0}}).value();
     SoftSipp planner(inst);
@@ -92,13 +104,9 @@ TEST(SoftSipp, MatchesSippWhenNoCollisionIsNeededAndBruteForceOtherwise) {
         SoftSipp soft(scene->instance);
         Path path;
         ASSERT_TRUE(soft.plan(scene->agent, table, path)) << "scene " << compared;
-        ASSERT_EQ(static_cast<int>(path.size()) - 1, path_cost(path)) << "paths are trimmed";
-        ASSERT_EQ(path.front(), scene->instance.agent(scene->agent).start);
-        ASSERT_EQ(path.back(), scene->instance.agent(scene->agent).goal);
-        ASSERT_EQ(soft.collisions(), testing::reference_collisions(scene->fixed, path)) << "scene " << compared;
-        // Space-time A* is the reference for the optimal collision-free cost. Sipp can close a
-        // span with a later arrival than possible when f-values tie at "last visit of the goal
-        // + 1", and then return a costlier path or none, so it only bounds the cost from above.
+        SCOPED_TRACE("scene " + std::to_string(compared));
+        ASSERT_NO_FATAL_FAILURE(expect_well_formed(scene->instance, scene->agent, scene->fixed, path, soft.collisions()));
+        // Space-time A* and Sipp both give the optimal collision-free cost.
         Path reference;
         if (plan_space_time_astar(scene->instance, scene->agent, scene->table, kForever, reference)) {
             ++collision_free;
@@ -106,9 +114,8 @@ TEST(SoftSipp, MatchesSippWhenNoCollisionIsNeededAndBruteForceOtherwise) {
             ASSERT_EQ(path_cost(path), path_cost(reference)) << "scene " << compared;
             Sipp sipp(scene->instance);
             Path hard;
-            if (sipp.plan(scene->agent, scene->table, kForever, hard)) {
-                ASSERT_LE(path_cost(path), path_cost(hard)) << "scene " << compared;
-            }
+            ASSERT_TRUE(sipp.plan(scene->agent, scene->table, kForever, hard)) << "scene " << compared;
+            ASSERT_EQ(path_cost(path), path_cost(hard)) << "scene " << compared;
             Solution all = scene->fixed;
             all.back() = path;
             const Violation v = validate_solution(scene->instance, all);
@@ -138,13 +145,8 @@ TEST(SoftSipp, FindsTheFewestCollisionsAmongCollidingPaths) {
         SoftSipp soft(scene->instance);
         Path path;
         ASSERT_TRUE(soft.plan(scene->agent, table, path)) << "scene " << compared;
-        ASSERT_EQ(static_cast<int>(path.size()) - 1, path_cost(path)) << "paths are trimmed";
-        ASSERT_EQ(path.front(), scene->instance.agent(scene->agent).start);
-        ASSERT_EQ(path.back(), scene->instance.agent(scene->agent).goal);
-        for (std::size_t t = 1; t < path.size(); ++t) {
-            ASSERT_TRUE(path[t] == path[t - 1] || scene->instance.grid().adjacent(path[t - 1], path[t]));
-        }
-        ASSERT_EQ(soft.collisions(), testing::reference_collisions(scene->fixed, path)) << "scene " << compared;
+        SCOPED_TRACE("scene " + std::to_string(compared));
+        ASSERT_NO_FATAL_FAILURE(expect_well_formed(scene->instance, scene->agent, scene->fixed, path, soft.collisions()));
         const testing::FewestCollisions best =
             testing::brute_force_fewest_collisions(scene->instance, scene->agent, scene->fixed);
         ASSERT_EQ(soft.collisions(), best.collisions) << "scene " << compared;

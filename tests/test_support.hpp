@@ -4,9 +4,22 @@
 #include <string>
 #include <vector>
 
+#include "lnslab/clock.hpp"
 #include "lnslab/instance.hpp"
 
 namespace lnslab::testing {
+
+/// A clock that moves forward by `step` seconds every time it is read: budgets run out after a
+/// predictable number of readings.
+class SteppingClock final : public Clock {
+public:
+    explicit SteppingClock(double step = 0.001) : step_(step) {}
+    double now_seconds() const override { return now_ += step_; }
+
+private:
+    double step_;
+    mutable double now_ = 0.0;
+};
 
 /// Folder of the MovingAI benchmark: $LNSLAB_MAPS, else the build's default (../shared/maps).
 std::string maps_dir();

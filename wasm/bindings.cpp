@@ -14,7 +14,6 @@
 #include <emscripten/val.h>
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <span>
 #include <string>
@@ -85,22 +84,6 @@ val string_array(const std::vector<std::string_view>& names) {
     val out = val::array();
     for (const std::string_view name : names) out.call<void>("push", std::string(name));
     return out;
-}
-
-std::string hex64(std::uint64_t value) {
-    char buffer[17];
-    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
-    return buffer;
-}
-
-const char* stop_reason_name(StopReason reason) {
-    switch (reason) {
-        case StopReason::kRunning: return "running";
-        case StopReason::kTimeLimit: return "time limit";
-        case StopReason::kIterationLimit: return "iteration limit";
-        case StopReason::kOptimal: return "optimal";
-    }
-    return "unknown";
 }
 
 bool has(const val& object, const char* key) { return !object[key].isUndefined() && !object[key].isNull(); }
@@ -354,7 +337,7 @@ public:
     /// reports it ("" before start()).
     std::string solution_hash_hex() const {
         const Solution* solution = session_.solution();
-        return solution != nullptr ? hex64(solution_hash(*solution)) : std::string();
+        return solution != nullptr ? solution_hash_hex(*solution) : std::string();
     }
 
     /// The validator's verdict on the current solution: {ok, message}.

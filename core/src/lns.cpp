@@ -7,6 +7,16 @@
 
 namespace lnslab {
 
+std::string_view stop_reason_name(StopReason reason) {
+    switch (reason) {
+        case StopReason::kRunning: return "running";
+        case StopReason::kTimeLimit: return "time limit";
+        case StopReason::kIterationLimit: return "iteration limit";
+        case StopReason::kOptimal: return "optimal";
+    }
+    return "unknown";
+}
+
 std::string_view acceptance_name(Acceptance acceptance) {
     return acceptance == Acceptance::kStrict ? "strict" : "non-worsening";
 }

@@ -2,6 +2,8 @@
 
 #include "lnslab/instance.hpp"
 
+#include <cstdio>
+
 namespace lnslab {
 
 int path_cost(std::span<const std::int32_t> path) {
@@ -41,6 +43,12 @@ std::uint64_t solution_hash(const Solution& solution) {
         for (const std::int32_t v : p) mix(static_cast<std::uint32_t>(v));
     }
     return h;
+}
+
+std::string solution_hash_hex(const Solution& solution) {
+    char buffer[17];
+    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(solution_hash(solution)));
+    return buffer;
 }
 
 }  // namespace lnslab

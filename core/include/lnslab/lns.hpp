@@ -170,6 +170,9 @@ private:
     std::vector<CurvePoint> curve_;
 };
 
+/// Report name of why a run stopped: running, time limit, iteration limit, optimal.
+std::string_view stop_reason_name(StopReason reason);
+
 /// Command-line name of an acceptance rule: strict, non-worsening.
 std::string_view acceptance_name(Acceptance acceptance);
 

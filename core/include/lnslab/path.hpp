@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace lnslab {
@@ -35,5 +36,8 @@ std::int64_t total_delay(const Instance& instance, const Solution& solution);
 /// A 64-bit FNV-1a digest of all paths (agent order, lengths and vertices): equal digests mean
 /// equal solutions for determinism checks across runs and platforms.
 std::uint64_t solution_hash(const Solution& solution);
+
+/// solution_hash() as 16 lower-case hex digits, the form reports and the JavaScript API use.
+std::string solution_hash_hex(const Solution& solution);
 
 }  // namespace lnslab
