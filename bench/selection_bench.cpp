@@ -17,13 +17,11 @@ void select_neighborhood(benchmark::State& state, const LoadedScene* scene, Stra
     const Instance& instance = scene->instance;
     PathTable table(instance.grid().cell_count());
     std::vector<int> delays;
-    std::int64_t total = 0;
     for (int i = 0; i < instance.agent_count(); ++i) {
         table.insert(i, scene->initial[static_cast<std::size_t>(i)]);
-        delays.push_back(path_cost(scene->initial[static_cast<std::size_t>(i)]) - instance.shortest_cost(i));
-        total += delays.back();
+        delays.push_back(agent_delay(instance, scene->initial, i));
     }
-    const SearchView view{instance, scene->initial, table, delays, total, 0};
+    const SearchView view{instance, scene->initial, table, delays, 0};
     auto strategy = make_strategy(kind, instance);
     Rng rng(1);
     std::vector<int> agents;

@@ -22,9 +22,8 @@ const scenes = [
 const settings = { strategy: 'random-walk', neighborhoodSize: 8, seed: 0 };
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'lnslab-bench-wasm-'));
 
-// LNS2 solves random-32-32-20/250 where plain PP fails; use it once the CLI has it.
-const help = execFileSync(cli, ['solve', '--help'], { encoding: 'utf8' });
-const init = /\blns2\b/.test(help) ? 'lns2' : 'pp';
+// LNS2 solves random-32-32-20/250 where plain PP fails.
+const init = 'lns2';
 
 const { default: createLnslab } = await import(path.join(web, 'lnslab.mjs'));
 const lnslab = await createLnslab({ wasmBinary: fs.readFileSync(path.join(web, 'lnslab.wasm')) });

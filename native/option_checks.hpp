@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace lnslab::native {
 
@@ -15,6 +17,11 @@ inline CLI::Validator positive() {
             return {};
         },
         "POSITIVE");
+}
+
+/// Accepts exactly one of `names` (the core's option names).
+inline CLI::Validator one_of(const std::vector<std::string_view>& names) {
+    return CLI::IsMember(std::vector<std::string>(names.begin(), names.end()));
 }
 
 }  // namespace lnslab::native

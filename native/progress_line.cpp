@@ -7,8 +7,7 @@ namespace lnslab::native {
 
 ProgressLine::ProgressLine() : enabled_(isatty(STDERR_FILENO) != 0) {}
 
-void ProgressLine::update(double now, const std::string& text) {
-    if (!enabled_ || now - last_ < kInterval) return;
+void ProgressLine::draw(double now, const std::string& text) {
     last_ = now;
     std::fprintf(stderr, "\r%-78s", text.c_str());
     std::fflush(stderr);

@@ -11,8 +11,10 @@ class ProgressLine {
 public:
     /// Enabled only when stderr is a terminal.
     ProgressLine();
-    /// Redraws `text` if at least `interval` seconds passed since the last draw (`now` in seconds).
-    void update(double now, const std::string& text);
+    /// True when a redraw is due at `now` (seconds): enabled and a few tenths of a second passed.
+    bool due(double now) const { return enabled_ && now - last_ >= kInterval; }
+    /// Redraws `text` at `now`; call when due(), so the text is only built when it is shown.
+    void draw(double now, const std::string& text);
     /// Ends the line (if anything was drawn).
     void finish();
 

@@ -28,11 +28,11 @@ SessionConfig session_config(const SolveOptions& o) {
     lns.strategy_options.adaptive_reaction = o.adaptive_reaction;
     lns.strategy_options.adaptive_decay = o.adaptive_decay;
     lns.neighborhood_size = o.neighborhood_size;
-    lns.replanner = o.replan == "pbs" ? ReplannerKind::kPbs : ReplannerKind::kPrioritized;
+    lns.replanner = *parse_replanner(o.replan);
     lns.pbs.node_limit = o.pbs_node_limit;
     lns.pbs.time_cap = o.pbs_time_cap;
-    lns.acceptance = o.accept == "strict" ? Acceptance::kStrict : Acceptance::kNonWorsening;
-    lns.budget_clock = o.clock == "core" ? BudgetClock::kCore : BudgetClock::kWall;
+    lns.acceptance = *parse_acceptance(o.accept);
+    lns.budget_clock = *parse_budget_clock(o.clock);
     // An iteration limit alone means no time limit.
     const bool only_iterations = o.max_iterations >= 0 && !o.time_limit_given;
     lns.time_limit = only_iterations ? std::numeric_limits<double>::infinity() : o.time_limit;
@@ -60,14 +60,14 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     cmd.add_option("--scen", o.scenario_path, "MovingAI .scen file")->required();
     cmd.add_option("--agents", o.agents, "Use the first K agents of the scenario")->required()->check(positive());
     cmd.add_option("--seed", o.seed, "Random seed")->capture_default_str();
-    cmd.add_option("--init", o.init, "Initial solver")->check(CLI::IsMember({"pp", "lns2", "lacam2"}))->capture_default_str();
+    cmd.add_option("--init", o.init, "Initial solver")->check(one_of(initial_solver_names()))->capture_default_str();
     cmd.add_option("--init-paths", o.init_paths,
                    "Start the LNS from this solution (a --paths file) instead of running an initial solver");
     cmd.add_option("--init-time-limit", o.init_time_limit, "Seconds for the initial solver")
         ->check(positive())
         ->capture_default_str();
     cmd.add_option("--strategy", o.strategy, "Neighborhood selection")
-        ->check(CLI::IsMember({"random-walk", "random-walk-prob", "intersection", "random", "adaptive"}))
+        ->check(one_of(strategy_names()))
         ->capture_default_str();
     cmd.add_option("--neighborhood-size", o.neighborhood_size, "Agents replanned per iteration (M)")
         ->check(positive())
@@ -79,10 +79,10 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     cmd.add_option("--max-iterations", o.max_iterations, "Stop after this many LNS iterations (alone: no time limit)")
         ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
     cmd.add_option("--accept", o.accept, "Accept a replanned neighborhood when its cost is lower (strict) or not higher")
-        ->check(CLI::IsMember({"strict", "non-worsening"}))
+        ->check(one_of(acceptance_names()))
         ->capture_default_str();
     cmd.add_option("--replan", o.replan, "Replan solver: prioritized planning or priority-based search")
-        ->check(CLI::IsMember({"pp", "pbs"}))
+        ->check(one_of(replanner_names()))
         ->capture_default_str();
     cmd.add_option("--pbs-node-limit", o.pbs_node_limit, "PBS: priority-tree nodes per replan before giving up")
         ->check(positive())
@@ -91,7 +91,7 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
         ->check(positive())
         ->capture_default_str();
     cmd.add_option("--clock", o.clock, "What --time-limit counts: core (selection + replanning) or wall time")
-        ->check(CLI::IsMember({"core", "wall"}))
+        ->check(one_of(budget_clock_names()))
         ->capture_default_str();
     cmd.add_option("--adaptive-reaction", o.adaptive_reaction, "Adaptive: reaction factor r")
         ->check(CLI::Range(0.0, 1.0))
@@ -127,11 +127,8 @@ int run_solve(const SolveOptions& o) {
     } else {
         Result<std::string> text = read_text_file(o.init_paths);
         if (!text.is_ok()) return fail_input(text.message());
-        Result<Solution> given = parse_paths(text.value(), instance.grid());
-        if (!given.is_ok()) return fail_input(o.init_paths + ": " + given.message());
-        const Violation v = validate_solution(instance, given.value());
-        if (!v.ok()) return fail_input(o.init_paths + ": not a valid solution: " + v.message);
-        started = session.start_from(std::move(given).value());
+        // Options were checked by configure(), so a refusal here is about the file.
+        if (Status s = session.start_from_paths_text(text.value()); !s.is_ok()) return fail_input(o.init_paths + ": " + s.message());
     }
     SolveReport report{o, instance, session.initial_stats(), started};
     if (!started.is_ok()) {
@@ -145,7 +142,7 @@ int run_solve(const SolveOptions& o) {
     while (!lns.finished()) {
         session.step(std::numeric_limits<double>::infinity(), 1);
         if (log.is_open()) log.write(lns.last_iteration());
-        progress.update(clock.now_seconds(), progress_text(lns));
+        if (const double now = clock.now_seconds(); progress.due(now)) progress.draw(now, progress_text(lns));
     }
     progress.finish();
     if (Status s = log.close(); !s.is_ok()) return fail_input(s.message());

@@ -8,22 +8,6 @@ namespace {
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-/// What the initial solver's attempt count means for `solver`, e.g. "3 priority orders".
-std::string attempts_text(const std::string& solver, int attempts) {
-    const char* plural = attempts == 1 ? "" : "s";
-    char buffer[64];
-    if (solver == "lns2") {
-        if (attempts == 0) return "first priority order worked";
-        std::snprintf(buffer, sizeof buffer, "%d repair iteration%s", attempts, plural);
-    } else if (solver == "lacam2") {
-        std::snprintf(buffer, sizeof buffer, "%d PIBT run%s", attempts, plural);
-    } else {
-        std::snprintf(buffer, sizeof buffer, "%d priority order%s", attempts, plural);
-    }
-    return buffer;
-}
-
-double per_second(std::int64_t count, double seconds) { return seconds > 0.0 ? static_cast<double>(count) / seconds : 0.0; }
 
 }  // namespace
 
@@ -45,7 +29,7 @@ void print_summary(const SolveReport& r) {
         std::printf("initial         delay %lld, read from %s\n", static_cast<long long>(initial_delay), o.init_paths.c_str());
     } else {
         std::printf("initial         %s, delay %lld in %.3f s (%s", o.init.c_str(), static_cast<long long>(initial_delay),
-                    r.initial.seconds, attempts_text(o.init, r.initial.attempts).c_str());
+                    r.initial.seconds, describe_attempts(*parse_initial_solver(o.init), r.initial.attempts).c_str());
         if (r.initial.planner.calls > 0) {
             std::printf(", %.1f us per agent planned", 1e6 * r.initial.seconds / static_cast<double>(r.initial.planner.calls));
         }
@@ -57,7 +41,7 @@ void print_summary(const SolveReport& r) {
                     o.replan.c_str(), o.accept.c_str(), std::string(stop_reason_name(lns.stop_reason())).c_str());
         std::printf("iterations      %lld in %.2f s core (%.2f s wall): %.1f per second, %lld accepted\n",
                     static_cast<long long>(lns.iterations()), lns.core_time(), lns.wall_time(),
-                    per_second(lns.iterations(), lns.core_time()), static_cast<long long>(lns.accepted_iterations()));
+                    lns.iterations_per_second(), static_cast<long long>(lns.accepted_iterations()));
         std::printf("auc             %.1f (%.2f x 1e4)\n", lns.area_under_curve(), lns.area_under_curve() / 1e4);
     }
     const std::int64_t soc = sum_of_costs(*r.solution);
@@ -117,7 +101,7 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
         j["iterations"] = lns.iterations();
         j["accepted_iterations"] = lns.accepted_iterations();
         j["failed_selections"] = lns.failed_selections();
-        j["iterations_per_second"] = per_second(lns.iterations(), lns.core_time());
+        j["iterations_per_second"] = lns.iterations_per_second();
         j["auc"] = lns.area_under_curve();
         j["auc_1e4"] = lns.area_under_curve() / 1e4;
         j["core_time_s"] = lns.core_time();

@@ -2,7 +2,7 @@
 # Reproduces the paper's PP-vs-PBS table (its Table 2): RandomWalk, neighborhood size 25, 60 s of
 # core time, PP and PBS as replan solvers, random-1 of each map at the paper's agent counts.
 #   scripts/pp-vs-pbs.sh [maps...]     (default: all six, in the paper's order)
-# Environment: SECONDS_LIMIT (default 60), INIT (default lns2 if lnslab has it, else pp),
+# Environment: SECONDS_LIMIT (default 60), INIT (initial solver, default lns2),
 # LNSLAB_MAPS (default ../shared/maps), LNSLAB (default build/native/native/lnslab), JOBS (default 1:
 # parallel runs disturb each other's timing).
 set -euo pipefail
@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 lnslab="${LNSLAB:-build/native/native/lnslab}"
 maps_dir="${LNSLAB_MAPS:-../shared/maps}"
 limit="${SECONDS_LIMIT:-60}"
-init="${INIT:-$("$lnslab" solve --help | grep -q 'lns2' && echo lns2 || echo pp)}"
+init="${INIT:-lns2}"
 declare -A counts=(
   [empty-32-32]="300 350 400 450 500" [random-32-32-20]="150 200 250 300 350"
   [warehouse-10-20-10-2-1]="150 200 250 300 350" [ost003d]="200 300 400 500 600"

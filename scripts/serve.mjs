@@ -20,7 +20,8 @@ export function serve(folder, port) {
   const server = http.createServer((request, response) => {
     const url = new URL(request.url, 'http://127.0.0.1');
     let file = path.join(base, decodeURIComponent(url.pathname));
-    if (!file.startsWith(base)) {
+    const inside = path.relative(base, file);
+    if (inside.startsWith('..') || path.isAbsolute(inside)) {
       response.writeHead(403).end();
       return;
     }

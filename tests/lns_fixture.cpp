@@ -26,6 +26,6 @@ ViewHolder::ViewHolder(const Instance& inst, const Solution& sol)
     }
 }
 
-SearchView ViewHolder::view() const { return SearchView{instance, solution, table, delays, total_delay, 0}; }
+SearchView ViewHolder::view() const { return SearchView{instance, solution, table, delays, 0}; }
 
 }  // namespace lnslab::testing

@@ -23,6 +23,27 @@ TEST(PathTable, OccupancyIncludesParkingForever) {
     EXPECT_EQ(table.last_visit(3), -1);  // parking is not a visit
 }
 
+TEST(PathTable, OverlappingPathsKeepTheRemainingOccupant) {
+    // Agents 0, 1 and 2 all pass vertex 2 at t=1, as unresolved paths in a search may.
+    for (const int removed_first : {0, 1, 2}) {
+        PathTable table(10);
+        table.insert(0, Path{1, 2, 3});
+        table.insert(1, Path{5, 2, 6});
+        table.insert(2, Path{7, 2, 8});
+        table.remove(removed_first, removed_first == 0 ? Path{1, 2, 3} : removed_first == 1 ? Path{5, 2, 6} : Path{7, 2, 8});
+        const int occupant = table.occupant(2, 1);
+        EXPECT_NE(occupant, kNoAgent) << "removed " << removed_first;
+        EXPECT_NE(occupant, removed_first);
+    }
+    PathTable table(10);
+    table.insert(0, Path{1, 2, 3});
+    table.insert(1, Path{5, 2, 6});
+    table.remove(1, Path{5, 2, 6});
+    EXPECT_EQ(table.occupant(2, 1), 0);
+    table.remove(0, Path{1, 2, 3});
+    EXPECT_EQ(table.occupant(2, 1), kNoAgent);
+}
+
 TEST(PathTable, MoveBlockedByVertexSwapAndParking) {
     PathTable table(10);
     table.insert(0, Path{4, 5, 6});

@@ -132,12 +132,12 @@ Result<SessionConfig> config_from(const val& o) {
     double neighborhood_size = lns.neighborhood_size;
     double max_iterations = -1.0;
     double pbs_node_limit = lns.pbs.node_limit;
-    std::string clock = "core";
     for (const Status& s : {
              read_name(o, "init", parse_initial_solver, config.initial_solver),
              read_name(o, "strategy", parse_strategy, lns.strategy),
              read_name(o, "replan", parse_replanner, lns.replanner),
              read_name(o, "accept", parse_acceptance, lns.acceptance),
+             read_name(o, "clock", parse_budget_clock, lns.budget_clock),
              read_integer(o, "seed", 0.0, kMaxExactInteger, seed),
              read_integer(o, "neighborhoodSize", 1.0, 1e9, neighborhood_size),
              read_integer(o, "maxIterations", -1.0, kMaxExactInteger, max_iterations),
@@ -150,16 +150,10 @@ Result<SessionConfig> config_from(const val& o) {
          }) {
         if (!s.is_ok()) return s;
     }
-    if (has(o, "clock")) {
-        if (!o["clock"].isString()) return Status::error("clock must be a string");
-        clock = o["clock"].as<std::string>();
-        if (clock != "core" && clock != "wall") return Status::error("unknown clock '" + clock + "'");
-    }
     config.seed = static_cast<std::uint64_t>(seed);
     lns.neighborhood_size = static_cast<int>(neighborhood_size);
     lns.max_iterations = static_cast<std::int64_t>(max_iterations);
     lns.pbs.node_limit = static_cast<int>(pbs_node_limit);
-    lns.budget_clock = clock == "core" ? BudgetClock::kCore : BudgetClock::kWall;
     return config;
 }
 
@@ -186,9 +180,11 @@ public:
 
     /// Runs the initial solver; the result also tells what it did.
     val start() {
-        val out = status_object(session_.start());
+        const Status started = session_.start();
+        val out = status_object(started);
         const InitialSolveStats& stats = session_.initial_stats();
         out.set("attempts", stats.attempts);
+        if (started.is_ok()) out.set("attemptsText", describe_attempts(session_.config().initial_solver, stats.attempts));
         out.set("initialTimeMs", stats.seconds * 1000.0);
         out.set("plannerCalls", static_cast<double>(stats.planner.calls));
         return out;
@@ -196,13 +192,7 @@ public:
 
     /// Starts the LNS from a solution in the `--paths` text format (checked by the validator).
     val start_from(const std::string& paths_text) {
-        const Instance* instance = session_.instance();
-        if (instance == nullptr) return error_object("no instance loaded");
-        Result<Solution> parsed = parse_paths(paths_text, instance->grid());
-        if (!parsed.is_ok()) return status_object(parsed.status());
-        const Violation v = validate_solution(*instance, parsed.value());
-        if (!v.ok()) return error_object("not a valid solution: " + v.message);
-        return status_object(session_.start_from(std::move(parsed).value()));
+        return status_object(session_.start_from_paths_text(paths_text));
     }
 
     /// Runs LNS iterations for `budget_ms` of wall time (at most `max_iterations`, negative: no
@@ -221,6 +211,7 @@ public:
         out.set("coreTimeMs", r.core_time * 1000.0);
         out.set("wallTimeMs", r.wall_time * 1000.0);
         out.set("improved", r.improved);
+        out.set("pathsChanged", r.paths_changed);
         out.set("finished", r.finished);
         out.set("stopReason", std::string(stop_reason_name(lns.stop_reason())));
         const IterationRecord& last = lns.last_iteration();
@@ -289,8 +280,7 @@ public:
         out.set("coreTimeMs", lns->core_time() * 1000.0);
         out.set("wallTimeMs", lns->wall_time() * 1000.0);
         out.set("areaUnderCurve", lns->area_under_curve());
-        out.set("iterationsPerSecond",
-                lns->core_time() > 0.0 ? static_cast<double>(lns->iterations()) / lns->core_time() : 0.0);
+        out.set("iterationsPerSecond", lns->iterations_per_second());
         out.set("stopReason", std::string(stop_reason_name(lns->stop_reason())));
         out.set("finished", lns->finished());
         return out;
@@ -337,7 +327,7 @@ public:
     /// reports it ("" before start()).
     std::string solution_hash_hex() const {
         const Solution* solution = session_.solution();
-        return solution != nullptr ? solution_hash_hex(*solution) : std::string();
+        return solution != nullptr ? lnslab::solution_hash_hex(*solution) : std::string();
     }
 
     /// The validator's verdict on the current solution: {ok, message}.
@@ -378,13 +368,14 @@ private:
     Session session_;
 };
 
-/// The names front ends offer: {initialSolvers, strategies, replanners, acceptances}.
+/// The names front ends offer: {initialSolvers, strategies, replanners, acceptances, clocks}.
 val option_names() {
     val out = val::object();
     out.set("initialSolvers", string_array(initial_solver_names()));
     out.set("strategies", string_array(strategy_names()));
     out.set("replanners", string_array(replanner_names()));
     out.set("acceptances", string_array(acceptance_names()));
+    out.set("clocks", string_array(budget_clock_names()));
     return out;
 }
 

@@ -260,7 +260,7 @@ async function ensureStarted() {
     return false;
   }
   app.phase = 'paused';
-  setStatus(`Initial solution in ${started.initialTimeMs.toFixed(0)} ms (${started.attempts} attempt${started.attempts === 1 ? '' : 's'}).`);
+  setStatus(`Initial solution in ${started.initialTimeMs.toFixed(0)} ms (${started.attemptsText}).`);
   if (!playback.playing) playback.toggle();
   return true;
 }

@@ -209,7 +209,7 @@ export class CompareView {
           ['load', { mapText: instance.mapText, scenText: instance.scenText, agents: instance.agents }],
           ['configure', { config: { ...config, ...run.row } }],
           ['startFrom', { pathsText }],
-          ['run', { pace: 0 }],
+          ['run', { pace: 0, countersOnly: true }],
         ];
         for (const [type, fields] of steps) {
           const reply = await client.request(type, fields);

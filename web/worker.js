@@ -18,6 +18,7 @@ let pace = 0;                    // iterations per second; 0 = full speed
 let curveSent = 0;               // curve points already posted
 let pathsSentAt = -Infinity;
 let pathsStale = true;           // the solution changed since the last full copy
+let countersOnly = false;        // a comparison run: post counters and curve, no paths
 const yieldChannel = new MessageChannel();
 yieldChannel.port1.onmessage = () => runSlice();
 
@@ -33,18 +34,19 @@ function post(message) {
   self.postMessage(message, transferablesOf(message));
 }
 
-// What the page needs after an iteration: counters, the last neighborhood with its old and new
-// paths, the new curve points, and (at most every PATHS_INTERVAL_MS, or when `withPaths`) the
-// whole solution.
+// What the page needs after an iteration: counters, the new curve points, and unless
+// `countersOnly`, the last neighborhood with its old and new paths and (at most every
+// PATHS_INTERVAL_MS, or when `withPaths`) the whole solution.
 function progressMessage(report, withPaths) {
   const message = { type: 'progress', report: { ...report }, stats: session.stats() };
   delete message.report.lastNeighborhood;
+  message.curve = session.curve(curveSent);
+  curveSent += message.curve.length / 4;
+  if (countersOnly) return message;
   message.neighborhood = report.lastNeighborhood;
   message.oldPaths = session.lastReplacedPaths();
   message.newPaths = session.neighborhoodPaths();
-  message.curve = session.curve(curveSent);
-  curveSent += message.curve.length / 4;
-  if (report.improved) pathsStale = true;
+  if (report.pathsChanged) pathsStale = true;
   const now = performance.now();
   if (pathsStale && (withPaths || now - pathsSentAt >= PATHS_INTERVAL_MS)) {
     message.paths = session.paths();
@@ -82,7 +84,7 @@ function startedReply(result) {
 }
 
 const handlers = {
-  hello: () => ({ ok: true, options: lnslab.optionNames(), bundled: lnslab.bundledScenes() }),
+  hello: () => ({ ok: true, options: lnslab.optionNames() }),
   load: ({ mapText, scenText, agents }) => {
     running = false;
     const status = session.load(mapText, scenText, agents);
@@ -96,6 +98,7 @@ const handlers = {
   inspectPaths: ({ pathsText }) => session.inspectPaths(pathsText, MAX_CONFLICTS),
   run: (request) => {
     pace = request.pace ?? 0;
+    countersOnly = request.countersOnly ?? false;
     if (!running) {
       running = true;
       runSlice();

@@ -3,6 +3,7 @@
 #include "lnslab/lacam2.hpp"
 #include "lnslab/lns2.hpp"
 #include "lnslab/prioritized_planning.hpp"
+#include "name_table.hpp"
 
 namespace lnslab {
 namespace {
@@ -15,18 +16,10 @@ constexpr std::pair<InitialSolverKind, std::string_view> kNames[] = {
 
 }  // namespace
 
-std::string_view initial_solver_name(InitialSolverKind kind) {
-    for (const auto& [k, name] : kNames) {
-        if (k == kind) return name;
-    }
-    return "unknown";
-}
+std::string_view initial_solver_name(InitialSolverKind kind) { return name_in<InitialSolverKind>(kNames, kind); }
 
 std::optional<InitialSolverKind> parse_initial_solver(std::string_view name) {
-    for (const auto& [k, n] : kNames) {
-        if (n == name) return k;
-    }
-    return std::nullopt;
+    return kind_named<InitialSolverKind>(kNames, name);
 }
 
 Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng, const Deadline& deadline,
@@ -39,10 +32,18 @@ Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng,
     return Status::error("unknown initial solver");
 }
 
-std::vector<std::string_view> initial_solver_names() {
-    std::vector<std::string_view> names;
-    for (const auto& entry : kNames) names.push_back(entry.second);
-    return names;
+std::string describe_attempts(InitialSolverKind kind, int attempts) {
+    const std::string count = std::to_string(attempts);
+    const char* plural = attempts == 1 ? "" : "s";
+    switch (kind) {
+        case InitialSolverKind::kLns2:
+            return attempts == 0 ? "first priority order worked" : count + " repair iteration" + plural;
+        case InitialSolverKind::kLacam2: return count + " PIBT run" + plural;
+        case InitialSolverKind::kPrioritized: break;
+    }
+    return count + " priority order" + plural;
 }
+
+std::vector<std::string_view> initial_solver_names() { return names_in<InitialSolverKind>(kNames); }
 
 }  // namespace lnslab

@@ -1,60 +1,48 @@
 #include "lnslab/lns.hpp"
 
-#include <cmath>
 #include <numeric>
 
 #include "lnslab/prioritized_replanner.hpp"
+#include "name_table.hpp"
 
 namespace lnslab {
 
-std::string_view stop_reason_name(StopReason reason) {
-    switch (reason) {
-        case StopReason::kRunning: return "running";
-        case StopReason::kTimeLimit: return "time limit";
-        case StopReason::kIterationLimit: return "iteration limit";
-        case StopReason::kOptimal: return "optimal";
-    }
-    return "unknown";
-}
-
-std::string_view acceptance_name(Acceptance acceptance) {
-    return acceptance == Acceptance::kStrict ? "strict" : "non-worsening";
-}
-
-std::string_view replanner_name(ReplannerKind kind) { return kind == ReplannerKind::kPrioritized ? "pp" : "pbs"; }
-
 namespace {
 
-constexpr Acceptance kAcceptances[] = {Acceptance::kStrict, Acceptance::kNonWorsening};
-constexpr ReplannerKind kReplanners[] = {ReplannerKind::kPrioritized, ReplannerKind::kPbs};
+constexpr std::pair<StopReason, std::string_view> kStopReasons[] = {
+    {StopReason::kRunning, "running"},
+    {StopReason::kTimeLimit, "time limit"},
+    {StopReason::kIterationLimit, "iteration limit"},
+    {StopReason::kOptimal, "optimal"},
+};
+constexpr std::pair<Acceptance, std::string_view> kAcceptances[] = {
+    {Acceptance::kStrict, "strict"},
+    {Acceptance::kNonWorsening, "non-worsening"},
+};
+constexpr std::pair<ReplannerKind, std::string_view> kReplanners[] = {
+    {ReplannerKind::kPrioritized, "pp"},
+    {ReplannerKind::kPbs, "pbs"},
+};
+constexpr std::pair<BudgetClock, std::string_view> kBudgetClocks[] = {
+    {BudgetClock::kCore, "core"},
+    {BudgetClock::kWall, "wall"},
+};
 
 }  // namespace
 
-std::optional<Acceptance> parse_acceptance(std::string_view name) {
-    for (const Acceptance a : kAcceptances) {
-        if (acceptance_name(a) == name) return a;
-    }
-    return std::nullopt;
-}
+std::string_view stop_reason_name(StopReason reason) { return name_in<StopReason>(kStopReasons, reason); }
 
-std::optional<ReplannerKind> parse_replanner(std::string_view name) {
-    for (const ReplannerKind k : kReplanners) {
-        if (replanner_name(k) == name) return k;
-    }
-    return std::nullopt;
-}
+std::string_view acceptance_name(Acceptance acceptance) { return name_in<Acceptance>(kAcceptances, acceptance); }
+std::optional<Acceptance> parse_acceptance(std::string_view name) { return kind_named<Acceptance>(kAcceptances, name); }
+std::vector<std::string_view> acceptance_names() { return names_in<Acceptance>(kAcceptances); }
 
-std::vector<std::string_view> acceptance_names() {
-    std::vector<std::string_view> names;
-    for (const Acceptance a : kAcceptances) names.push_back(acceptance_name(a));
-    return names;
-}
+std::string_view replanner_name(ReplannerKind kind) { return name_in<ReplannerKind>(kReplanners, kind); }
+std::optional<ReplannerKind> parse_replanner(std::string_view name) { return kind_named<ReplannerKind>(kReplanners, name); }
+std::vector<std::string_view> replanner_names() { return names_in<ReplannerKind>(kReplanners); }
 
-std::vector<std::string_view> replanner_names() {
-    std::vector<std::string_view> names;
-    for (const ReplannerKind k : kReplanners) names.push_back(replanner_name(k));
-    return names;
-}
+std::string_view budget_clock_name(BudgetClock clock) { return name_in<BudgetClock>(kBudgetClocks, clock); }
+std::optional<BudgetClock> parse_budget_clock(std::string_view name) { return kind_named<BudgetClock>(kBudgetClocks, name); }
+std::vector<std::string_view> budget_clock_names() { return names_in<BudgetClock>(kBudgetClocks); }
 
 namespace {
 
@@ -65,14 +53,19 @@ std::unique_ptr<Replanner> make_replanner(const LnsOptions& options, const Insta
 
 }  // namespace
 
-Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution initial, const LnsOptions& options,
-                                         const Clock& clock) {
+Status check_lns_options(const LnsOptions& options) {
     if (options.neighborhood_size < 1) {
         return Status::error("neighborhood size must be at least 1, got " + std::to_string(options.neighborhood_size));
     }
     if (!(options.time_limit >= 0.0)) return Status::error("time limit must be >= 0");
     if (options.pbs.node_limit < 1) return Status::error("PBS node limit must be at least 1");
     if (!(options.pbs.time_cap > 0.0)) return Status::error("PBS time cap must be positive");
+    return Status::ok();
+}
+
+Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution initial, const LnsOptions& options,
+                                         const Clock& clock) {
+    if (Status s = check_lns_options(options); !s.is_ok()) return s;
     if (static_cast<int>(initial.size()) != instance.agent_count()) {
         return Status::error("initial solution has " + std::to_string(initial.size()) + " paths for " +
                              std::to_string(instance.agent_count()) + " agents");
@@ -117,19 +110,20 @@ bool Lns::iterate() {
     const double began = clock_.now_seconds();
     // Replanning may not outlast the time budget: pass the rest of it as a deadline.
     const double remaining = options_.time_limit - budget_used();
-    const Deadline deadline(clock_, std::isfinite(remaining) ? remaining : std::numeric_limits<double>::infinity());
+    const Deadline deadline(clock_, remaining);
 
     IterationRecord record;
     record.index = last_.index + 1;
     record.old_sum_of_costs = sum_of_costs_;
     bool selected;
-    if (options_.neighborhood_size >= instance_.agent_count()) {
+    const bool all_agents = options_.neighborhood_size >= instance_.agent_count();
+    if (all_agents) {
         neighborhood_.resize(static_cast<std::size_t>(instance_.agent_count()));
         std::iota(neighborhood_.begin(), neighborhood_.end(), 0);
         selected = true;
         record.strategy = "all agents";
     } else {
-        const SearchView view{instance_, solution_, table_, delays_, delay(), version_};
+        const SearchView view{instance_, solution_, table_, delays_, version_};
         selected = strategy_->select(view, options_.neighborhood_size, rng_, neighborhood_);
         record.strategy = strategy_->last_choice();
     }
@@ -154,7 +148,7 @@ bool Lns::iterate() {
         } else {
             for (const int a : neighborhood_) table_.insert(a, solution_[static_cast<std::size_t>(a)]);
         }
-        strategy_->observe(gain, static_cast<int>(neighborhood_.size()));
+        if (!all_agents) strategy_->observe(gain, static_cast<int>(neighborhood_.size()));
         record.neighborhood_size = static_cast<int>(neighborhood_.size());
     } else {
         neighborhood_.clear();

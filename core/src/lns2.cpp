@@ -20,12 +20,6 @@ namespace {
 constexpr std::array<RepairHeuristic, 3> kHeuristics = {RepairHeuristic::kTarget, RepairHeuristic::kCollision,
                                                         RepairHeuristic::kRandom};
 
-void add_counters(PlannerStats& total, const PlannerStats& more) {
-    total.calls += more.calls;
-    total.expansions += more.expansions;
-    total.generated += more.generated;
-}
-
 // The repair phase: paths that may collide, their collision table and graph, and the loop that
 // replans neighborhoods until no pair collides.
 class Repair {
@@ -210,7 +204,7 @@ Status solve_lns2(const Instance& instance, Rng& rng, const Deadline& deadline, 
         sipp.set_deadline(&deadline);
         PathTable table(instance.grid().cell_count());
         planned = plan_in_order(order, sipp, table, solution, [](int) { return kForever; });
-        add_counters(stats.planner, sipp.stats());
+        stats.planner += sipp.stats();
         if (sipp.timed_out()) {
             return finish(Status::error("LNS2 found no solution within the time limit (prioritized planning had planned " +
                                         std::to_string(planned) + " of " + std::to_string(n) + " agents)"));
@@ -227,7 +221,7 @@ Status solve_lns2(const Instance& instance, Rng& rng, const Deadline& deadline, 
     const bool completed = repair.complete(all.first(static_cast<std::size_t>(planned)),
                                            all.subspan(static_cast<std::size_t>(planned)));
     const bool solved = completed && repair.repair();
-    add_counters(stats.planner, repair.planner_stats());
+    stats.planner += repair.planner_stats();
     if (!completed) {
         return finish(Status::error("LNS2 found no solution within the time limit (" +
                                     std::to_string(planned + repair.planned_agents()) + " of " + std::to_string(n) +

@@ -12,15 +12,6 @@ std::uint32_t pick(std::size_t count, Rng& rng) { return rng.below(static_cast<s
 
 }  // namespace
 
-std::string_view repair_heuristic_name(RepairHeuristic heuristic) {
-    switch (heuristic) {
-        case RepairHeuristic::kTarget: return "target";
-        case RepairHeuristic::kCollision: return "collision";
-        case RepairHeuristic::kRandom: return "random";
-    }
-    return "unknown";
-}
-
 RepairNeighborhoods::RepairNeighborhoods(const Instance& instance)
     : instance_(instance),
       component_(instance.agent_count()),
@@ -199,16 +190,16 @@ void RepairNeighborhoods::select_by_targets(const CollisionView& view, int size,
     if (starts_.empty() && targets_.empty()) return;
     for (const int a : targets_) out.insert(a);
     for (const int a : starts_) out.insert(a);
-    // Widen with owners of goals that members' paths cross, until every member has been tried.
-    tabu_.clear();
-    while (out.size() < size) {
+    // Widen with owners of goals that members' paths cross, until every member has been tried
+    // (a tried member offers nothing later: its path is fixed and the neighborhood only grows).
+    tabu_.clear();  // here: the members tried
+    while (out.size() < size && tabu_.size() < out.size()) {
         const int member = out.members()[pick(static_cast<std::size_t>(out.size()), rng)];
-        tabu_.insert(member);
-        if (tabu_.size() == out.size()) break;
+        if (!tabu_.insert(member)) continue;
         scratch_.clear();
         for (const int v : view.solution[static_cast<std::size_t>(member)]) {
             const int owner = view.goal_owner[static_cast<std::size_t>(v)];
-            if (owner != kNoAgent) scratch_.push_back(owner);
+            if (owner != kNoAgent && !out.contains(owner)) scratch_.push_back(owner);
         }
         if (!scratch_.empty()) out.insert(scratch_[pick(scratch_.size(), rng)]);
     }

@@ -39,10 +39,19 @@ void PathTable::remove(int agent, std::span<const std::int32_t> path) {
         auto& list = visits_[static_cast<std::size_t>(path[t])];
         auto it = std::lower_bound(list.begin(), list.end(), time,
                                    [](const Visit& visit, int value) { return visit.time < value; });
+        const auto first_at_time = it;
         while (it != list.end() && it->time == time && it->agent != agent) ++it;
         assert(it != list.end() && it->time == time);
+        // With overlapping paths another agent may share this step: the index must name it.
+        int sharer = kNoAgent;
+        if (it != first_at_time) {
+            sharer = first_at_time->agent;
+        } else if (it != list.end() && std::next(it) != list.end() && std::next(it)->time == time) {
+            sharer = std::next(it)->agent;
+        }
         if (it != list.end() && it->time == time) list.erase(it);
         index_.erase(path[t], time, agent);
+        if (sharer != kNoAgent) index_.insert(path[t], time, sharer);
     }
     const auto goal = static_cast<std::size_t>(path[last]);
     if (parked_agent_[goal] == agent) {

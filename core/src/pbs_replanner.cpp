@@ -154,7 +154,7 @@ bool PbsReplanner::replan(std::span<const int> agents, std::int64_t cost_limit, 
         Node& node = pool_[static_cast<std::size_t>(root)];
         node.paths.resize(agents.size());
         node.costs.assign(agents.size(), 0);
-        node.priorities = PriorityGraph(k);
+        node.priorities.reset(k);
         node.cost = 0;
         for (const int a : agents) node.cost += instance_.shortest_cost(a);  // lower bounds until planned
         for (int i = 0; i < k; ++i) node.costs[static_cast<std::size_t>(i)] = instance_.shortest_cost(agents[static_cast<std::size_t>(i)]);

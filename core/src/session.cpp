@@ -1,5 +1,8 @@
 #include "lnslab/session.hpp"
 
+#include "lnslab/paths_format.hpp"
+#include "lnslab/validator.hpp"
+
 
 namespace lnslab {
 namespace {
@@ -27,10 +30,7 @@ void Session::load(Instance instance) {
 
 Status Session::configure(const SessionConfig& config) {
     if (!(config.initial_time_limit > 0.0)) return Status::error("initial time limit must be positive");
-    if (config.lns.neighborhood_size < 1) {
-        return Status::error("neighborhood size must be at least 1, got " + std::to_string(config.lns.neighborhood_size));
-    }
-    if (!(config.lns.time_limit >= 0.0)) return Status::error("time limit must be >= 0");
+    if (Status s = check_lns_options(config.lns); !s.is_ok()) return s;
     config_ = config;
     return Status::ok();
 }
@@ -45,6 +45,15 @@ Status Session::start() {
                                         Deadline(clock_, config_.initial_time_limit), solution, initial_stats_);
     if (!solved.is_ok()) return solved;
     return start_from(std::move(solution));
+}
+
+Status Session::start_from_paths_text(std::string_view paths_text) {
+    if (!instance_) return Status::error("no instance loaded");
+    Result<Solution> parsed = parse_paths(paths_text, instance_->grid());
+    if (!parsed.is_ok()) return parsed.status();
+    const Violation v = validate_solution(*instance_, parsed.value());
+    if (!v.ok()) return Status::error("not a valid solution: " + v.message);
+    return start_from(std::move(parsed).value());
 }
 
 Status Session::start_from(Solution initial) {
@@ -62,6 +71,7 @@ Result<StepReport> Session::step(double budget_seconds, std::int64_t max_iterati
     if (!lns_) return Status::error("the search has not been started");
     StepReport report;
     const std::int64_t delay_before = lns_->delay();
+    const std::int64_t accepted_before = lns_->accepted_iterations();
     const Deadline deadline(clock_, budget_seconds);
     while ((max_iterations < 0 || report.iterations_done < max_iterations) && lns_->iterate()) {
         ++report.iterations_done;
@@ -73,6 +83,7 @@ Result<StepReport> Session::step(double budget_seconds, std::int64_t max_iterati
     report.core_time = lns_->core_time();
     report.wall_time = lns_->wall_time();
     report.improved = report.delay < delay_before;
+    report.paths_changed = lns_->accepted_iterations() > accepted_before;
     report.finished = lns_->finished();
     return report;
 }

@@ -3,6 +3,7 @@
 /// The initial solvers that give LNS its first solution, behind one entry point.
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -45,6 +46,10 @@ std::optional<InitialSolverKind> parse_initial_solver(std::string_view name);
 /// status says why.
 Status solve_initial(InitialSolverKind kind, const Instance& instance, Rng& rng, const Deadline& deadline,
                      Solution& solution, InitialSolveStats& stats);
+
+/// What `attempts` of solver `kind` were, for people: "3 priority orders", "28 repair iterations",
+/// "first priority order worked" (LNS2 with nothing to repair), "52 PIBT runs".
+std::string describe_attempts(InitialSolverKind kind, int attempts);
 
 /// Command-line names of every initial solver, in the order front ends should list them.
 std::vector<std::string_view> initial_solver_names();

@@ -130,6 +130,10 @@ public:
     std::int64_t failed_selections() const { return failed_selections_; }
     /// Core seconds so far.
     double core_time() const { return core_time_; }
+    /// Iterations per second of core time (0 before any core time).
+    double iterations_per_second() const {
+        return core_time_ > 0.0 ? static_cast<double>(iterations()) / core_time_ : 0.0;
+    }
     /// Wall seconds since the search started.
     double wall_time() const { return clock_.now_seconds() - wall_start_; }
     /// Delay-versus-time points: the initial solution at time 0, then every improvement.
@@ -170,6 +174,10 @@ private:
     std::vector<CurvePoint> curve_;
 };
 
+/// OK when `options` are usable (neighborhood size ≥ 1, time limit ≥ 0, PBS limits positive),
+/// else a message naming the first bad one.
+Status check_lns_options(const LnsOptions& options);
+
 /// Report name of why a run stopped: running, time limit, iteration limit, optimal.
 std::string_view stop_reason_name(StopReason reason);
 
@@ -185,10 +193,19 @@ std::optional<Acceptance> parse_acceptance(std::string_view name);
 /// The replan solver with command-line name `name`, if any.
 std::optional<ReplannerKind> parse_replanner(std::string_view name);
 
-/// Command-line names of every acceptance rule (the default first).
+/// Command-line names of every acceptance rule: strict, non-worsening.
 std::vector<std::string_view> acceptance_names();
 
 /// Command-line names of every replan solver (the default first).
 std::vector<std::string_view> replanner_names();
+
+/// Command-line name of a budget clock: core, wall.
+std::string_view budget_clock_name(BudgetClock clock);
+
+/// The budget clock with command-line name `name`, if any.
+std::optional<BudgetClock> parse_budget_clock(std::string_view name);
+
+/// Command-line names of every budget clock (the default first).
+std::vector<std::string_view> budget_clock_names();
 
 }  // namespace lnslab

@@ -32,9 +32,6 @@ struct CollisionView {
 /// LNS2's neighborhood heuristics, in the order of its adaptive weights.
 enum class RepairHeuristic { kTarget, kCollision, kRandom };
 
-/// Name of a heuristic: target, collision, random.
-std::string_view repair_heuristic_name(RepairHeuristic heuristic);
-
 /// Selects neighborhoods; keeps its search buffers between calls.
 class RepairNeighborhoods {
 public:

@@ -16,7 +16,8 @@ namespace lnslab {
 /// Limits of one PBS call.
 struct PbsOptions {
     int node_limit = 1000;    ///< priority-tree nodes expanded per call before giving up
-    double time_cap = 0.6;    ///< seconds per call before giving up (the paper's per-replan cap)
+    double time_cap = 0.6;    ///< seconds per call before giving up (the paper's per-replan cap), read
+                              ///< on the clock of the deadline replan() is given; none: no cap
 };
 
 /// PBS over a neighborhood. The root plans every agent alone against the fixed paths. A node with
@@ -31,7 +32,6 @@ public:
 
     bool replan(std::span<const int> agents, std::int64_t cost_limit, PathTable& table, std::span<Path> new_paths,
                 const Deadline* deadline) override;
-    std::string_view name() const override { return "pbs"; }
     const PlannerStats& planner_stats() const override { return sipp_.stats(); }
 
     /// Priority-tree nodes expanded by the last replan() call.

@@ -22,7 +22,6 @@ public:
 
     bool replan(std::span<const int> agents, std::int64_t cost_limit, PathTable& table, std::span<Path> new_paths,
                 const Deadline* deadline) override;
-    std::string_view name() const override { return "pp"; }
     const PlannerStats& planner_stats() const override { return sipp_.stats(); }
 
 private:

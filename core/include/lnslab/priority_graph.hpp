@@ -14,8 +14,8 @@ public:
     /// No priorities among `count` agents.
     explicit PriorityGraph(int count = 0);
 
-    /// Number of agents.
-    int count() const { return count_; }
+    /// No priorities among `count` agents, reusing the storage.
+    void reset(int count);
     /// True when a ≺ b, directly or transitively.
     bool higher(int a, int b) const { return test(ancestors_, b, a); }
     /// Adds a ≺ b (and everything it implies). Returns false, changing nothing, if b ≺ a already

@@ -26,9 +26,6 @@ public:
     virtual bool replan(std::span<const int> agents, std::int64_t cost_limit, PathTable& table,
                         std::span<Path> new_paths, const Deadline* deadline) = 0;
 
-    /// Command-line name of the replanner.
-    virtual std::string_view name() const = 0;
-
     /// Single-agent planner counters since construction.
     virtual const PlannerStats& planner_stats() const = 0;
 };

@@ -35,6 +35,8 @@ struct StepReport {
     double core_time = 0.0;          ///< LNS core seconds so far
     double wall_time = 0.0;          ///< LNS wall seconds so far
     bool improved = false;           ///< the delay fell during this call
+    bool paths_changed = false;      ///< an iteration was accepted during this call (non-worsening
+                                     ///< acceptance changes paths without lowering the delay)
     bool finished = false;           ///< the search has stopped (limit reached or optimal)
 };
 
@@ -57,6 +59,9 @@ public:
     /// Prepares the LNS from a given initial solution instead (e.g. to compare configurations
     /// from one initial solution).
     Status start_from(Solution initial);
+    /// start_from() a solution in the `--paths` text format, refused with the parser's or the
+    /// validator's message ("not a valid solution: ...") unless it solves the instance.
+    Status start_from_paths_text(std::string_view paths_text);
 
     /// Runs LNS iterations until `budget_seconds` of wall time pass, `max_iterations` are done
     /// (negative: no cap), or the search stops. Fails before start().

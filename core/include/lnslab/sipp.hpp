@@ -21,6 +21,15 @@ struct PlannerStats {
     std::int64_t expansions = 0;
     std::int64_t generated = 0;
     std::int64_t reopened = 0;  ///< expanded states reached again earlier (SIPP only)
+
+    /// Adds another planner's counters.
+    PlannerStats& operator+=(const PlannerStats& more) {
+        calls += more.calls;
+        expansions += more.expansions;
+        generated += more.generated;
+        reopened += more.reopened;
+        return *this;
+    }
 };
 
 /// Optimal single-agent planner over safe intervals.

@@ -5,6 +5,7 @@
 #include "lnslab/neighborhood/random_agents.hpp"
 #include "lnslab/neighborhood/random_walk.hpp"
 #include "lnslab/neighborhood/random_walk_prob.hpp"
+#include "../name_table.hpp"
 
 namespace lnslab {
 namespace {
@@ -17,25 +18,11 @@ constexpr std::pair<StrategyKind, std::string_view> kNames[] = {
 
 }  // namespace
 
-std::string_view strategy_name(StrategyKind kind) {
-    for (const auto& [k, name] : kNames) {
-        if (k == kind) return name;
-    }
-    return "unknown";
-}
+std::string_view strategy_name(StrategyKind kind) { return name_in<StrategyKind>(kNames, kind); }
 
-std::optional<StrategyKind> parse_strategy(std::string_view name) {
-    for (const auto& [k, n] : kNames) {
-        if (n == name) return k;
-    }
-    return std::nullopt;
-}
+std::optional<StrategyKind> parse_strategy(std::string_view name) { return kind_named<StrategyKind>(kNames, name); }
 
-std::vector<std::string_view> strategy_names() {
-    std::vector<std::string_view> names;
-    for (const auto& entry : kNames) names.push_back(entry.second);
-    return names;
-}
+std::vector<std::string_view> strategy_names() { return names_in<StrategyKind>(kNames); }
 
 std::unique_ptr<NeighborhoodStrategy> make_strategy(StrategyKind kind, const Instance& instance,
                                                     const StrategyOptions& options) {

@@ -24,7 +24,6 @@ struct SearchView {
     const Solution& solution;     ///< current trimmed paths
     const PathTable& table;       ///< holds every current path
     std::span<const int> delays;  ///< current delay of each agent
-    std::int64_t total_delay;     ///< sum of `delays`
     std::uint64_t version;        ///< changes whenever the solution changes
 };
 
