@@ -3,7 +3,7 @@ SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 export NODE_PATH := /usr/share/nodejs
 
-.PHONY: all deps deps-native build demo bench test test-native test-sanitize test-wasm web serve test-web bench-wasm bench-fps npm clean
+.PHONY: all deps deps-native build build-wasm demo bench test test-native test-sanitize test-wasm web serve test-web bench-wasm bench-fps npm clean
 
 all: build
 
@@ -16,6 +16,10 @@ deps:
 build: deps-native
 	cmake --preset native >/dev/null
 	cmake --build --preset native -j $(JOBS)
+
+build-wasm:
+	cmake --preset wasm >/dev/null
+	cmake --build --preset wasm -j $(JOBS)
 
 # Solve one of lnslab's own bundled instances and print the result.
 demo: build
@@ -34,9 +38,7 @@ bench: build
 # Every test: native Release, native Debug with sanitizers, the WebAssembly build, the page.
 test: deps test-native test-sanitize test-wasm test-web
 
-test-native:
-	cmake --preset native >/dev/null
-	cmake --build --preset native -j $(JOBS)
+test-native: build
 	ctest --preset native -j $(JOBS)
 
 test-sanitize:
@@ -44,16 +46,12 @@ test-sanitize:
 	cmake --build --preset native-debug -j $(JOBS)
 	ctest --preset native-debug -j $(JOBS)
 
-test-wasm:
-	cmake --preset wasm >/dev/null
-	cmake --build --preset wasm -j $(JOBS)
+test-wasm: build-wasm
 	ctest --preset wasm -j $(JOBS)
 
 # The page and the wasm module in build/web, with lnslab's instances and, when on disk, the
 # MovingAI benchmark ($$LNSLAB_MAPS, default ../shared/maps).
-web:
-	cmake --preset wasm >/dev/null
-	cmake --build --preset wasm -j $(JOBS)
+web: build-wasm
 	node scripts/build-web.mjs build/web
 
 # Serves build/web on http://127.0.0.1:$${PORT:-8080}/.

@@ -9,9 +9,10 @@ add_executable(lnslab-bench
   iteration_bench.cpp
   selection_bench.cpp
   sipp_bench.cpp
+  ${CMAKE_SOURCE_DIR}/native/file_io.cpp
 )
 target_link_libraries(lnslab-bench PRIVATE lnslab_core lnslab_warnings benchmark::benchmark)
-target_include_directories(lnslab-bench PRIVATE ${CMAKE_SOURCE_DIR}/native)  # steady_clock.hpp
+target_include_directories(lnslab-bench PRIVATE ${CMAKE_SOURCE_DIR}/native)  # steady_clock, file_io
 target_compile_definitions(lnslab-bench PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}"
                                                 LNSLAB_PROJECT_MAPS="${CMAKE_SOURCE_DIR}/maps")
 

@@ -1,10 +1,9 @@
 #include "bench_scenes.hpp"
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
-#include "lnslab/initial_solver.hpp"
+#include "file_io.hpp"
+#include "lnslab/session.hpp"
 #include "steady_clock.hpp"
 
 namespace lnslab::bench {
@@ -12,24 +11,12 @@ namespace {
 
 constexpr InitialSolverKind kInitialSolvers[] = {InitialSolverKind::kPrioritized, InitialSolverKind::kLacam2};
 
-bool read(const std::string& path, std::string& out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream s;
-    s << in.rdbuf();
-    out = s.str();
-    return true;
-}
-
 // Loads one scene from `folder`; false when its files are absent.
 bool load(const Scene& scene, const std::string& folder, std::vector<LoadedScene>& out) {
-    std::string map_text;
-    std::string scen_text;
-    if (!read(folder + "/" + std::string(scene.map) + ".map", map_text) ||
-        !read(folder + "/" + std::string(scene.scenario), scen_text)) {
-        return false;
-    }
-    Result<Instance> instance = load_instance(map_text, scen_text, scene.agents);
+    const Result<std::string> map_text = native::read_text_file(folder + "/" + std::string(scene.map) + ".map");
+    const Result<std::string> scen_text = native::read_text_file(folder + "/" + std::string(scene.scenario));
+    if (!map_text.is_ok() || !scen_text.is_ok()) return false;
+    Result<Instance> instance = load_instance(map_text.value(), scen_text.value(), scene.agents);
     LoadedScene loaded;
     loaded.label = std::string(scene.map) + "/" + std::to_string(scene.agents);
     if (!instance.is_ok()) {
@@ -38,14 +25,19 @@ bool load(const Scene& scene, const std::string& folder, std::vector<LoadedScene
         return true;
     }
     loaded.instance = std::move(instance).value();
-    // The CLI's initial stream for seed 0; prioritized planning first, then the fallbacks for
-    // instances it cannot solve in 10 s (e.g. random-32-32-20/250).
+    // The initial solution `lnslab solve --seed 0 --init <kind>` computes: prioritized planning
+    // first, then the fallback for instances it cannot solve in 10 s (e.g. random-32-32-20/250).
     native::SteadyClock clock;
     for (const InitialSolverKind kind : kInitialSolvers) {
-        Rng rng(Rng::derive_seed(0, 0));
-        InitialSolveStats stats;
-        const Status solved = solve_initial(kind, loaded.instance, rng, Deadline(clock, 10.0), loaded.initial, stats);
+        Session session(clock);
+        session.load(loaded.instance);
+        SessionConfig config;
+        config.initial_solver = kind;
+        config.initial_time_limit = 10.0;
+        Status solved = session.configure(config);
+        if (solved.is_ok()) solved = session.start();
         if (solved.is_ok()) {
+            loaded.initial = *session.initial_solution();
             loaded.initial_solver = std::string(initial_solver_name(kind));
             loaded.error.clear();
             break;

@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 
 #include "lnslab/lns.hpp"
 #include "registrations.hpp"

@@ -34,7 +34,7 @@ for c in $cases; do
       if (!j.initial.solved || j.valid !== true) continue;
       solved++; time += j.initial.time_s; maxTime = Math.max(maxTime, j.initial.time_s); delay += j.initial.delay;
     }
-    const mean = (x) => (solved ? (x / solved).toFixed(solved ? 3 : 0) : "-");
+    const mean = (x) => (solved ? (x / solved).toFixed(3) : "-");
     console.log(`| ${map}/${agents} | ${solver} | ${solved}/${n} | ${mean(time)} | ${maxTime.toFixed(3)} | ${solved ? (delay / solved).toFixed(1) : "-"} |`);
   ' "$out" "$map" "$agents" "$solver" "$scenarios"
 done

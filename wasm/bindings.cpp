@@ -13,6 +13,7 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -55,20 +56,26 @@ val typed_array_copy(const char* type, std::span<const T> items) {
 
 val int32_array(std::span<const int> items) { return typed_array_copy<int>("Int32Array", items); }
 
-val packed_paths(std::span<const Path> paths) {
+// Packs `count` paths, the k-th being path_at(k) (a const Path&), in the layout above.
+template <class PathAt>
+val packed_paths(std::size_t count, PathAt path_at) {
     std::vector<std::int32_t> packed;
     std::size_t total = 0;
-    for (const Path& p : paths) total += p.size();
-    packed.reserve(paths.size() + 2 + total);
-    packed.push_back(static_cast<std::int32_t>(paths.size()));
+    for (std::size_t k = 0; k < count; ++k) total += path_at(k).size();
+    packed.reserve(count + 2 + total);
+    packed.push_back(static_cast<std::int32_t>(count));
     std::int32_t offset = 0;
     packed.push_back(offset);
-    for (const Path& p : paths) {
-        offset += static_cast<std::int32_t>(p.size());
+    for (std::size_t k = 0; k < count; ++k) {
+        offset += static_cast<std::int32_t>(path_at(k).size());
         packed.push_back(offset);
     }
-    for (const Path& p : paths) packed.insert(packed.end(), p.begin(), p.end());
+    for (std::size_t k = 0; k < count; ++k) packed.insert(packed.end(), path_at(k).begin(), path_at(k).end());
     return typed_array_copy<std::int32_t>("Int32Array", packed);
+}
+
+val packed_paths(std::span<const Path> paths) {
+    return packed_paths(paths.size(), [paths](std::size_t k) -> const Path& { return paths[k]; });
 }
 
 val conflict_array(const std::vector<Conflict>& conflicts) {
@@ -242,9 +249,10 @@ public:
     val neighborhood_paths() const {
         const Lns* lns = session_.search();
         if (lns == nullptr) return packed_paths({});
-        std::vector<Path> paths;
-        for (const int agent : lns->last_neighborhood()) paths.push_back(lns->solution()[static_cast<std::size_t>(agent)]);
-        return packed_paths(paths);
+        const std::span<const int> agents = lns->last_neighborhood();
+        return packed_paths(agents.size(), [lns, agents](std::size_t k) -> const Path& {
+            return lns->solution()[static_cast<std::size_t>(agents[k])];
+        });
     }
 
     /// Curve points from index `first` on (see the top of this file).

@@ -61,8 +61,7 @@ export async function resolveTexts({ manifest, map, scen, agents, files, client 
   let scenText;
   let scenFile;
   if (scen.kind === 'generated') {
-    const name = map.kind === 'generated' ? mapFileName(map) : mapFile;
-    const made = await client.request('generateScenario', { mapText, mapName: name, agents, seed: scen.seed });
+    const made = await client.request('generateScenario', { mapText, mapName: mapFile, agents, seed: scen.seed });
     if (!made.ok) throw new Error(made.message);
     scenText = made.scenText;
     scenFile = `random scenario (seed ${scen.seed})`;

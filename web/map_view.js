@@ -186,7 +186,7 @@ export class MapView {
   // Renders the map and the chosen markers into the underlay unless the view is unchanged.
   drawUnderlay(dpr) {
     const { canvas, instance, scale, underlay } = this;
-    const key = [canvas.width, canvas.height, dpr, scale, this.offsetX, this.offsetY, this.options.goals, this.options.starts, this.background].join();
+    const key = [canvas.width, canvas.height, dpr, scale, this.offsetX, this.offsetY, this.options.goals, this.options.starts].join();
     if (key === this.underlayKey && this.underlayInstance === instance) return;
     this.underlayKey = key;
     this.underlayInstance = instance;

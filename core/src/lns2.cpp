@@ -81,12 +81,14 @@ public:
 private:
     // One repair iteration; false when the deadline expired while replanning.
     bool iterate() {
-        const int arm = choose_arm();
-        int makespan = 0;
-        for (const Path& path : solution_) makespan = std::max(makespan, static_cast<int>(path.size()) - 1);
+        const int arm = rng_.weighted_index(weights_);
+        const RepairHeuristic heuristic = kHeuristics[static_cast<std::size_t>(arm)];
+        int makespan = 0;  // only the collision heuristic's walks read it
+        if (heuristic == RepairHeuristic::kCollision) {
+            for (const Path& path : solution_) makespan = std::max(makespan, static_cast<int>(path.size()) - 1);
+        }
         const CollisionView view{instance_, solution_, table_, graph_, goal_owner_, makespan};
-        neighborhoods_.select(kHeuristics[static_cast<std::size_t>(arm)], view, options_.neighborhood_size, rng_,
-                              neighborhood_);
+        neighborhoods_.select(heuristic, view, options_.neighborhood_size, rng_, neighborhood_);
         // Pairs with at least one member in the neighborhood, each counted once.
         int old_pairs = 0;
         for (const int a : neighborhood_.members()) {
@@ -140,18 +142,6 @@ private:
         double& w = weights_[static_cast<std::size_t>(arm)];
         w = removed > 0 ? options_.reaction * removed + (1.0 - options_.reaction) * w : (1.0 - options_.decay) * w;
         return !timed_out;
-    }
-
-    // Roulette-wheel choice among the heuristics by weight.
-    int choose_arm() {
-        double sum = 0.0;
-        for (const double w : weights_) sum += w;
-        const double r = rng_.unit_real() * sum;
-        int arm = 0;
-        for (double threshold = weights_[0]; threshold < r && arm + 1 < static_cast<int>(weights_.size());) {
-            threshold += weights_[static_cast<std::size_t>(++arm)];
-        }
-        return arm;
     }
 
     void record_curve_point() {

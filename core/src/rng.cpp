@@ -69,4 +69,13 @@ int Rng::between(int low, int high) {
 
 double Rng::unit_real() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
+int Rng::weighted_index(std::span<const double> weights) {
+    double sum = 0.0;
+    for (const double w : weights) sum += w;
+    const double r = unit_real() * sum;
+    std::size_t i = 0;
+    for (double threshold = weights[0]; threshold < r && i + 1 < weights.size();) threshold += weights[++i];
+    return static_cast<int>(i);
+}
+
 }  // namespace lnslab

@@ -3,7 +3,6 @@
 #include "lnslab/paths_format.hpp"
 #include "lnslab/validator.hpp"
 
-
 namespace lnslab {
 namespace {
 

@@ -26,7 +26,7 @@ struct CollisionView {
     const CollisionTable& table;    ///< holds every current path
     const CollisionGraph& graph;    ///< who collides with whom; at least one pair
     std::span<const int> goal_owner;  ///< vertex -> agent whose goal it is, or kNoAgent
-    int makespan;                   ///< the largest path cost
+    int makespan;                   ///< the largest path cost (read by the collision heuristic only)
 };
 
 /// LNS2's neighborhood heuristics, in the order of its adaptive weights.

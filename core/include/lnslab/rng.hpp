@@ -38,6 +38,9 @@ public:
     /// True with probability `p` (clamped to [0, 1]).
     bool chance(double p) { return unit_real() < p; }
 
+    /// Roulette wheel: index i with probability weights[i] / sum; `weights` non-empty, >= 0.
+    int weighted_index(std::span<const double> weights);
+
     /// Uniformly random permutation of `items` in place (Fisher-Yates).
     template <class T>
     void shuffle(std::span<T> items) {

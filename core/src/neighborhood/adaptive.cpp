@@ -13,11 +13,7 @@ AdaptiveStrategy::AdaptiveStrategy(const Instance& instance, double reaction, do
       decay_(decay) {}
 
 bool AdaptiveStrategy::select(const SearchView& view, int size, Rng& rng, std::vector<int>& agents) {
-    double sum = 0.0;
-    for (const double w : weights_) sum += w;
-    const double r = rng.unit_real() * sum;
-    chosen_ = 0;
-    for (double threshold = weights_[0]; threshold < r && chosen_ + 1 < kArms;) threshold += weights_[++chosen_];
+    chosen_ = rng.weighted_index(weights_);
     return arms_[static_cast<std::size_t>(chosen_)]->select(view, size, rng, agents);
 }
 
