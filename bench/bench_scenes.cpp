@@ -62,4 +62,15 @@ const std::vector<LoadedScene>& loaded_scenes() {
     return scenes;
 }
 
+SceneState::SceneState(const LoadedScene& loaded) : scene(loaded), table(loaded.instance.grid().cell_count()) {
+    for (int i = 0; i < loaded.instance.agent_count(); ++i) {
+        table.insert(i, loaded.initial[static_cast<std::size_t>(i)]);
+        delays.push_back(agent_delay(loaded.instance, loaded.initial, i));
+    }
+}
+
+SearchView SceneState::view(std::uint64_t version) const {
+    return SearchView{scene.instance, scene.initial, table, delays, version};
+}
+
 }  // namespace lnslab::bench

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "lnslab/neighborhood/strategy.hpp"
 #include "lnslab/search/instance.hpp"
+#include "lnslab/search/path_table.hpp"
 #include "lnslab/search/path.hpp"
 #include "lnslab/io/scenes.hpp"
 
@@ -23,5 +25,16 @@ struct LoadedScene {
 
 /// Every scene whose files exist, loaded (the paper's scenes first, then the bundled ones).
 const std::vector<LoadedScene>& loaded_scenes();
+
+/// The search state of a scene's initial solution, as strategies read it.
+struct SceneState {
+    explicit SceneState(const LoadedScene& scene);
+    /// The view with version `version` (a new version makes strategies refresh what they cache).
+    SearchView view(std::uint64_t version = 0) const;
+
+    const LoadedScene& scene;
+    PathTable table;
+    std::vector<int> delays;
+};
 
 }  // namespace lnslab::bench

@@ -15,15 +15,9 @@ void select_neighborhood(benchmark::State& state, const LoadedScene* scene, std:
         state.SkipWithError(scene->error.c_str());
         return;
     }
-    const Instance& instance = scene->instance;
-    PathTable table(instance.grid().cell_count());
-    std::vector<int> delays;
-    for (int i = 0; i < instance.agent_count(); ++i) {
-        table.insert(i, scene->initial[static_cast<std::size_t>(i)]);
-        delays.push_back(agent_delay(instance, scene->initial, i));
-    }
-    const SearchView view{instance, scene->initial, table, delays, 0};
-    auto strategy = std::move(make_strategy(name, instance)).value();
+    const SceneState state_of_scene(*scene);
+    const SearchView view = state_of_scene.view();
+    auto strategy = std::move(make_strategy(name, scene->instance)).value();
     Rng rng(1);
     std::vector<int> agents;
     std::int64_t chosen = 0;
@@ -41,23 +35,16 @@ void contextual_bandit_only(benchmark::State& state, const LoadedScene* scene) {
         state.SkipWithError(scene->error.c_str());
         return;
     }
-    const Instance& instance = scene->instance;
-    PathTable table(instance.grid().cell_count());
-    std::vector<int> delays;
-    for (int i = 0; i < instance.agent_count(); ++i) {
-        table.insert(i, scene->initial[static_cast<std::size_t>(i)]);
-        delays.push_back(agent_delay(instance, scene->initial, i));
-    }
+    const SceneState state_of_scene(*scene);
     const OptionValues values;
     const OptionReader reader(ContextualStrategy::kOptions, values);
-    ContextualStrategy bandit(StrategyContext{instance, reader});
+    ContextualStrategy bandit(StrategyContext{scene->instance, reader});
     Rng rng(1);
     std::uint64_t version = 0;
     for (auto _ : state) {
         // A new version each time, so the delay features are recomputed as after an accepted
         // iteration (the worst case).
-        const SearchView view{instance, scene->initial, table, delays, ++version};
-        benchmark::DoNotOptimize(bandit.choose_arm(view, rng));
+        benchmark::DoNotOptimize(bandit.choose_arm(state_of_scene.view(++version), rng));
         bandit.learn(rng.unit_real() < 0.3 ? 1.0 : 0.0);
     }
 }

@@ -403,21 +403,18 @@ private:
     Session session_;
 };
 
-template <class Entry>
-std::vector<std::string_view> registry_names(std::span<const Entry> entries) {
-    std::vector<std::string_view> names;
-    for (const Entry& e : entries) names.push_back(e.name);
-    return names;
-}
-
 /// The names front ends offer: {initialSolvers, strategies, replanners, acceptances, clocks}.
 val option_names() {
+    const std::vector<Parameter> parameters = session_parameters();
+    const auto choices = [&parameters](std::string_view name) {
+        return string_array(find_parameter(parameters, name)->choices);
+    };
     val out = val::object();
-    out.set("initialSolvers", string_array(registry_names(initial_solver_registry())));
-    out.set("strategies", string_array(registry_names(strategy_registry())));
-    out.set("replanners", string_array(registry_names(replanner_registry())));
-    out.set("acceptances", string_array(acceptance_names()));
-    out.set("clocks", string_array(budget_clock_names()));
+    out.set("initialSolvers", choices("init"));
+    out.set("strategies", choices("strategy"));
+    out.set("replanners", choices("replan"));
+    out.set("acceptances", choices("accept"));
+    out.set("clocks", choices("clock"));
     return out;
 }
 

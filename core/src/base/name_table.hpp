@@ -38,4 +38,14 @@ std::vector<std::string_view> names_in(NameTable<Kind> table) {
     return names;
 }
 
+/// The entry of `entries` (rows with a `name` member) named `name`, or null: how every registry
+/// finds its rows.
+template <class Entry>
+const Entry* find_named(std::span<const Entry> entries, std::string_view name) {
+    for (const Entry& entry : entries) {
+        if (entry.name == name) return &entry;
+    }
+    return nullptr;
+}
+
 }  // namespace lnslab

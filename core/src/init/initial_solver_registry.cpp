@@ -1,5 +1,6 @@
 #include "lnslab/init/initial_solver_registry.hpp"
 
+#include "base/name_table.hpp"
 #include "init/lacam2.hpp"
 #include "init/lns2.hpp"
 #include "init/prioritized_planning.hpp"
@@ -39,10 +40,7 @@ const InitialSolverEntry kInitialSolvers[] = {
 std::span<const InitialSolverEntry> initial_solver_registry() { return kInitialSolvers; }
 
 const InitialSolverEntry* find_initial_solver(std::string_view name) {
-    for (const InitialSolverEntry& entry : kInitialSolvers) {
-        if (entry.name == name) return &entry;
-    }
-    return nullptr;
+    return find_named<InitialSolverEntry>(kInitialSolvers, name);
 }
 
 Status solve_initial(std::string_view name, const Instance& instance, Rng& rng, const Deadline& deadline,

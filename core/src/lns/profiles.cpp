@@ -1,5 +1,7 @@
 #include "lnslab/lns/profiles.hpp"
 
+#include "base/name_table.hpp"
+
 namespace lnslab {
 namespace {
 
@@ -24,11 +26,6 @@ constexpr Profile kProfiles[] = {
 
 std::span<const Profile> profiles() { return kProfiles; }
 
-const Profile* find_profile(std::string_view name) {
-    for (const Profile& p : kProfiles) {
-        if (p.name == name) return &p;
-    }
-    return nullptr;
-}
+const Profile* find_profile(std::string_view name) { return find_named<Profile>(kProfiles, name); }
 
 }  // namespace lnslab

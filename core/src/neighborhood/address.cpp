@@ -33,10 +33,7 @@ bool AddressStrategy::select(const SearchView& view, int size, Rng& rng, std::ve
     }
     start_ = top_[static_cast<std::size_t>(last_rank_)];
     ++choices_[static_cast<std::size_t>(last_rank_)];
-    collect_by_walks(view, start_, size, conflicts_, rng, collected_);
-    if (collected_.size() < 2) return false;
-    agents.assign(collected_.members().begin(), collected_.members().end());
-    return true;
+    return neighborhood_by_walks(view, start_, size, conflicts_, rng, collected_, agents);
 }
 
 void AddressStrategy::observe(const NeighborhoodOutcome& outcome) {

@@ -36,10 +36,7 @@ bool RandomWalkStrategy::select(const SearchView& view, int size, Rng& rng, std:
     tabu_[static_cast<std::size_t>(start)] = 1;
     if (most_delayed_untried(view) < 0) std::fill(tabu_.begin(), tabu_.end(), 0);
 
-    collect_by_walks(view, start, size, conflicts_, rng, collected_);
-    if (collected_.size() < 2) return false;
-    agents.assign(collected_.members().begin(), collected_.members().end());
-    return true;
+    return neighborhood_by_walks(view, start, size, conflicts_, rng, collected_, agents);
 }
 
 }  // namespace lnslab

@@ -54,4 +54,13 @@ void collect_by_walks(const SearchView& view, int start, int size, WalkConflicts
     }
 }
 
+bool neighborhood_by_walks(const SearchView& view, int start, int size, WalkConflicts conflicts, Rng& rng,
+                           AgentSet& collected, std::vector<int>& agents) {
+    collect_by_walks(view, start, size, conflicts, rng, collected);
+    agents.clear();
+    if (collected.size() < 2) return false;
+    agents.assign(collected.members().begin(), collected.members().end());
+    return true;
+}
+
 }  // namespace lnslab

@@ -49,4 +49,9 @@ inline constexpr int kWalksPerNeighborhood = 10;
 void collect_by_walks(const SearchView& view, int start, int size, WalkConflicts conflicts, Rng& rng,
                       AgentSet& collected);
 
+/// collect_by_walks(), then the neighborhood into `agents`: true when it holds at least 2 agents
+/// (the published rule), else false with `agents` empty.
+bool neighborhood_by_walks(const SearchView& view, int start, int size, WalkConflicts conflicts, Rng& rng,
+                           AgentSet& collected, std::vector<int>& agents);
+
 }  // namespace lnslab

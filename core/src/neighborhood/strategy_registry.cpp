@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "base/name_table.hpp"
 #include "neighborhood/adaptive.hpp"
 #include "neighborhood/address.hpp"
 #include "neighborhood/bandit.hpp"
@@ -56,12 +57,7 @@ const StrategyEntry kStrategies[] = {
 
 std::span<const StrategyEntry> strategy_registry() { return kStrategies; }
 
-const StrategyEntry* find_strategy(std::string_view name) {
-    for (const StrategyEntry& entry : kStrategies) {
-        if (entry.name == name) return &entry;
-    }
-    return nullptr;
-}
+const StrategyEntry* find_strategy(std::string_view name) { return find_named<StrategyEntry>(kStrategies, name); }
 
 Result<std::unique_ptr<NeighborhoodStrategy>> make_strategy(std::string_view name, const Instance& instance,
                                                             const OptionValues& values) {

@@ -56,10 +56,7 @@ bool TackleStrategy::select(const SearchView& view, int size, Rng& rng, std::vec
         last_arm_ = used_rank_;
     }
     ++choices_[static_cast<std::size_t>(last_arm_)];
-    collect_by_walks(view, start_, size, conflicts_, rng, collected_);
-    if (collected_.size() < 2) return false;
-    agents.assign(collected_.members().begin(), collected_.members().end());
-    return true;
+    return neighborhood_by_walks(view, start_, size, conflicts_, rng, collected_, agents);
 }
 
 void TackleStrategy::observe(const NeighborhoodOutcome& outcome) {

@@ -1,5 +1,6 @@
 #include "lnslab/replan/replanner_registry.hpp"
 
+#include "base/name_table.hpp"
 #include "replan/pbs_replanner.hpp"
 #include "replan/prioritized_replanner.hpp"
 
@@ -26,12 +27,7 @@ const ReplannerEntry kReplanners[] = {
 
 std::span<const ReplannerEntry> replanner_registry() { return kReplanners; }
 
-const ReplannerEntry* find_replanner(std::string_view name) {
-    for (const ReplannerEntry& entry : kReplanners) {
-        if (entry.name == name) return &entry;
-    }
-    return nullptr;
-}
+const ReplannerEntry* find_replanner(std::string_view name) { return find_named<ReplannerEntry>(kReplanners, name); }
 
 Result<std::unique_ptr<Replanner>> make_replanner(std::string_view name, const Instance& instance, Rng& rng,
                                                   const OptionValues& values) {
