@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "eval_command.hpp"
 #include "exit_codes.hpp"
 #include "gen_command.hpp"
 #include "solve_command.hpp"
@@ -14,8 +15,10 @@ int main(int argc, char** argv) {
     SolveOptions solve;
     GenMapOptions gen_map;
     GenScenarioOptions gen_scenario;
+    EvalOptions eval;
     CLI::App& solve_cmd = add_solve_command(app, solve);
     CLI::App& gen_cmd = add_gen_command(app, gen_map, gen_scenario);
+    CLI::App& eval_cmd = add_eval_command(app, eval);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -27,6 +30,7 @@ int main(int argc, char** argv) {
         return kExitUsage;
     }
     if (solve_cmd.parsed()) return run_solve(solve);
+    if (eval_cmd.parsed()) return run_eval(eval);
     if (gen_cmd.parsed()) {
         if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
         return run_gen_scenario(gen_scenario);

@@ -1,0 +1,45 @@
+#pragma once
+// Progress of an evaluation on stderr: on a terminal one bar redrawn in place (runs done/total,
+// failures, elapsed time, ETA) with failures printed above it; elsewhere one line per finished run.
+
+#include <string>
+
+#include "result_db.hpp"
+
+namespace lnslab::native {
+
+/// Reports finished runs and redraws the bar.
+class ProgressBar {
+public:
+    /// `total` runs, `done` and `failed` of them already finished before this run; `terminal`
+    /// chooses the bar over lines.
+    ProgressBar(int total, int done, int failed, bool terminal);
+
+    /// Reports that `key` ended with `outcome`.
+    void finished(const std::string& key, const AttemptOutcome& outcome);
+    /// Redraws the bar (terminal only, at most a few times a second) with `running` runs in flight
+    /// and `remaining_s` estimated seconds of work left across `jobs` processes.
+    void tick(int running, double remaining_s, int jobs);
+    /// Ends the bar's line.
+    void finish();
+
+private:
+    void draw(int running, double remaining_s, int jobs);
+    void clear_bar();
+
+    int total_;
+    int done_;
+    int failed_;
+    bool terminal_;
+    bool drawn_ = false;
+    double started_;
+    double last_draw_ = -1e300;
+    int last_running_ = 0;
+    double last_remaining_s_ = 0.0;
+    int last_jobs_ = 1;
+};
+
+/// `seconds` as "1:02:03" (hours may exceed 24).
+std::string format_duration(double seconds);
+
+}  // namespace lnslab::native
