@@ -25,6 +25,9 @@ add_library(lnslab_eval STATIC
   eval/slurm_task.cpp
   eval/stop_signals.cpp
   eval/timestamps.cpp
+  report/report_input.cpp
+  report/report_model.cpp
+  report/report_writers.cpp
 )
 target_include_directories(lnslab_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lnslab_eval PUBLIC lnslab_core nlohmann_json::nlohmann_json SQLite::SQLite3 PRIVATE lnslab_warnings)
@@ -37,6 +40,8 @@ add_executable(lnslab
   gen_command.cpp
   solve_command.cpp
   eval_command.cpp
+  report_command.cpp
 )
 target_link_libraries(lnslab PRIVATE lnslab_eval lnslab_core lnslab_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(lnslab PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}")
+target_compile_definitions(lnslab PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}"
+                                          LNSLAB_FIGURES_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/report_figures.py")

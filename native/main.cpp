@@ -6,6 +6,7 @@
 #include "eval_command.hpp"
 #include "exit_codes.hpp"
 #include "gen_command.hpp"
+#include "report_command.hpp"
 #include "solve_command.hpp"
 
 int main(int argc, char** argv) {
@@ -16,9 +17,11 @@ int main(int argc, char** argv) {
     GenMapOptions gen_map;
     GenScenarioOptions gen_scenario;
     EvalOptions eval;
+    ReportOptions report;
     CLI::App& solve_cmd = add_solve_command(app, solve);
     CLI::App& gen_cmd = add_gen_command(app, gen_map, gen_scenario);
     CLI::App& eval_cmd = add_eval_command(app, eval);
+    CLI::App& report_cmd = add_report_command(app, report);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -31,6 +34,7 @@ int main(int argc, char** argv) {
     }
     if (solve_cmd.parsed()) return run_solve(solve);
     if (eval_cmd.parsed()) return run_eval(eval);
+    if (report_cmd.parsed()) return run_report(report);
     if (gen_cmd.parsed()) {
         if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
         return run_gen_scenario(gen_scenario);

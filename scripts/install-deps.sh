@@ -1,19 +1,26 @@
 #!/usr/bin/env bash
 # Installs the Debian packages lnslab needs, only those missing.
-#   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON, GoogleTest, Google Benchmark
-#                                    (the whole native build: `make demo`, `make bench`)
-#   scripts/install-deps.sh all      plus Emscripten, Node.js and Chromium (`make test`)
+#   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON, SQLite, GoogleTest, Google
+#                                    Benchmark, matplotlib (the whole native build: `make demo`,
+#                                    `make bench`, `lnslab eval` and `lnslab report`)
+#   scripts/install-deps.sh slurm    Slurm and munge (`lnslab eval --slurm` on this machine, and
+#                                    its test: scripts/slurm-local.sh)
+#   scripts/install-deps.sh all      all of the above, Emscripten, Node.js and Chromium (`make test`)
 set -euo pipefail
 
 profile="${1:-all}"
-packages=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
-if [ "$profile" = all ]; then
-  packages+=(emscripten chromium)
+native=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev python3-matplotlib)
+slurm=(slurm-wlm munge)
+packages=("${native[@]}")
+if [ "$profile" = slurm ]; then
+  packages=("${slurm[@]}")
+elif [ "$profile" = all ]; then
+  packages+=("${slurm[@]}" emscripten chromium)
   # Node.js runs the wasm tests; keep an existing installation (e.g. from NodeSource).
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 elif [ "$profile" != native ]; then
-  echo "usage: $0 [native|all]" >&2
+  echo "usage: $0 [native|slurm|all]" >&2
   exit 2
 fi
 

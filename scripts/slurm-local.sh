@@ -48,6 +48,8 @@ start() {
   mkdir -p "$dir/state" "$dir/spool" "$dir/munge"
   chown munge:munge "$dir/munge"
   chmod 0755 "$dir" "$dir/munge"
+  runuser -u munge -- test -w "$dir/munge" ||
+    { echo "slurm-local: user munge cannot reach $dir (a parent folder is private?)" >&2; exit 1; }
   runuser -u munge -- munged --socket="$dir/munge/munge.socket" --pid-file="$dir/munge/munged.pid" \
     --log-file="$dir/munge/munged.log" --seed-file="$dir/munge/munged.seed" --key-file=/etc/munge/munge.key
 

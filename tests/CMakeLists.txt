@@ -46,3 +46,24 @@ target_compile_definitions(lnslab_tests PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MA
 gtest_discover_tests(lnslab_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR}/maps)
+
+# lnslab eval and lnslab report: plans and cells, runs of the real binary (kills included), the
+# database, Slurm tasks run by hand, the report on a synthetic database.
+add_executable(lnslab_eval_tests
+  eval/eval_support.cpp
+  eval/plan_test.cpp
+  eval/report_test.cpp
+  eval/run_test.cpp
+  eval/slurm_task_test.cpp
+  test_support.cpp
+)
+target_link_libraries(lnslab_eval_tests PRIVATE lnslab_eval lnslab_warnings GTest::gtest_main)
+target_include_directories(lnslab_eval_tests PRIVATE ${CMAKE_SOURCE_DIR}/native ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lnslab_eval_tests PRIVATE LNSLAB_CLI="$<TARGET_FILE:lnslab>" LNSLAB_BUNDLED_MAPS="${CMAKE_SOURCE_DIR}/maps"
+                           LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}" $<$<BOOL:${LNSLAB_SANITIZE}>:LNSLAB_SANITIZED>)
+add_dependencies(lnslab_eval_tests lnslab)
+gtest_discover_tests(lnslab_eval_tests DISCOVERY_TIMEOUT 60)
+
+# A real single-node Slurm (root only; says why when skipped).
+add_test(NAME slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR} ${LNSLAB_SANITIZE})
+set_tests_properties(slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

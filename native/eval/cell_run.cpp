@@ -37,7 +37,7 @@ std::string last_line(const std::string& text) {
 }
 
 bool ran_out_of_memory(const std::string& log) {
-    for (const char* evidence : {"bad_alloc", "Cannot allocate memory", "out of memory", "out-of-memory"}) {
+    for (const char* evidence : {"bad_alloc", "Cannot allocate memory", "out of memory", "out-of-memory", "failed to map segment"}) {
         if (log.find(evidence) != std::string::npos) return true;
     }
     return false;

@@ -113,6 +113,7 @@ std::vector<Cell> expand_cells(const Plan& plan) {
         }
     }
     initial.insert(initial.end(), lns.begin(), lns.end());
+    for (std::size_t i = 0; i < initial.size(); ++i) initial[i].ordinal = static_cast<int>(i);
     return initial;
 }
 

@@ -17,6 +17,7 @@ enum class CellKind { kInitial, kLns };
 /// One `lnslab solve` run of a plan.
 struct Cell {
     std::string key;               ///< unique and stable, e.g. "lns/den520d/a700/s1/seed0/lns2/RW/m8/t60"
+    int ordinal = 0;               ///< position in the plan: the report lists maps and methods in this order
     CellKind kind = CellKind::kLns;
     std::string map;
     int agents = 0;

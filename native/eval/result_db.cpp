@@ -12,6 +12,7 @@ using json = nlohmann::json;
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS cells (
   key TEXT PRIMARY KEY,
+  ordinal INTEGER NOT NULL,      -- position in the plan (initial states first)
   kind TEXT NOT NULL,            -- 'initial' or 'lns'
   map TEXT NOT NULL,
   agents INTEGER NOT NULL,
@@ -217,13 +218,15 @@ Status ResultDb::sync_cells(const std::vector<Cell>& cells) {
     return transaction([&]() -> Status {
         Statement insert(db_,
                          "INSERT INTO cells (key, kind, map, agents, scenario, seed, init_solver, method, strategy, replan, "
-                         "size, time_limit_s, variant, initial_key, settings, status) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, 'pending') "
+                         "size, time_limit_s, variant, initial_key, settings, ordinal, status) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, 'pending') "
                          "ON CONFLICT(key) DO UPDATE SET status = 'pending', attempts = 0, exit_code = NULL, signal = NULL, "
                          "message = 'the plan changed', final_delay = NULL, initial_delay = NULL, auc_1e4 = NULL, "
                          "iterations = NULL, solution_hash = NULL, result = NULL, settings = excluded.settings, "
                          "method = excluded.method, strategy = excluded.strategy, replan = excluded.replan, "
                          "variant = excluded.variant WHERE cells.settings != excluded.settings");
+        // Positions follow the current plan (no row changes status for that).
+        Statement order(db_, "UPDATE cells SET ordinal = ?1 WHERE key = ?2 AND ordinal != ?1");
         for (const Cell& c : cells) {
             if (!insert.ok()) return insert.error("database");
             Statement& s = insert;
@@ -242,8 +245,14 @@ Status ResultDb::sync_cells(const std::vector<Cell>& cells) {
             s.bind_text_or_null(13, c.variant);
             s.bind_text_or_null(14, c.initial_key);
             s.bind(15, c.settings);
+            s.bind(16, static_cast<long long>(c.ordinal));
             if (Status st = run(s, "database: storing cell " + c.key); !st.is_ok()) return st;
             s.reset();
+            if (!order.ok()) return order.error("database");
+            order.bind(1, static_cast<long long>(c.ordinal));
+            order.bind(2, c.key);
+            if (Status st = run(order, "database: ordering cell " + c.key); !st.is_ok()) return st;
+            order.reset();
         }
         return exec("UPDATE cells SET status = 'interrupted', attempts = max(attempts - 1, 0), "
                     "message = 'its runner was killed' WHERE status = 'running'");
@@ -254,7 +263,7 @@ Result<std::vector<CellRow>> ResultDb::rows() const {
     Statement s(db_,
                 "SELECT key, kind, map, agents, scenario, seed, init_solver, method, strategy, replan, size, time_limit_s, "
                 "variant, initial_key, settings, status, attempts, exit_code, signal, message, command, started_at, "
-                "finished_at, wall_s, result FROM cells ORDER BY key");
+                "finished_at, wall_s, result, ordinal FROM cells ORDER BY ordinal, key");
     if (!s.ok()) return s.error("database");
     std::vector<CellRow> rows;
     int rc = SQLITE_ROW;
@@ -288,6 +297,7 @@ Result<std::vector<CellRow>> ResultDb::rows() const {
         o.finished_at = s.text(22);
         o.wall_s = s.real(23);
         o.result = s.text(24);
+        c.ordinal = static_cast<int>(s.integer(25));
         rows.push_back(std::move(r));
     }
     if (rc != SQLITE_DONE) return s.error("database");

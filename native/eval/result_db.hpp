@@ -53,7 +53,7 @@ public:
     /// interrupted, their attempt uncounted. One transaction.
     Status sync_cells(const std::vector<Cell>& cells);
 
-    /// Every row, in key order.
+    /// Every row, in plan order.
     Result<std::vector<CellRow>> rows() const;
 
     /// Marks `key` running with one more attempt.
