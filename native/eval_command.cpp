@@ -175,6 +175,9 @@ int run_eval(const EvalOptions& o) {
     if (o.dry_run) return run_dry(plan.value(), cells, o.jobs);
     if (o.task >= 0) return run_slurm_task(plan.value(), o.task_list, o.task, lnslab);
     if (o.status) return run_status(plan.value(), cells);
+    if (!o.collect) {
+        if (Status s = check_plan_files(plan.value()); !s.is_ok()) return fail(o.plan + ": " + s.message());
+    }
     Result<OpenRun> run = open_run(plan.value(), cells);
     if (!run.is_ok()) return fail(run.message());
     ResultDb& db = run.value().db;

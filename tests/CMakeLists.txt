@@ -60,7 +60,7 @@ add_executable(lnslab_eval_tests
 target_link_libraries(lnslab_eval_tests PRIVATE lnslab_eval lnslab_warnings GTest::gtest_main)
 target_include_directories(lnslab_eval_tests PRIVATE ${CMAKE_SOURCE_DIR}/native ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lnslab_eval_tests PRIVATE LNSLAB_CLI="$<TARGET_FILE:lnslab>" LNSLAB_BUNDLED_MAPS="${CMAKE_SOURCE_DIR}/maps"
-                           LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}" $<$<BOOL:${LNSLAB_SANITIZE}>:LNSLAB_SANITIZED>)
+                           LNSLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}" $<$<BOOL:${LNSLAB_SANITIZE}>:LNSLAB_SANITIZED>)
 add_dependencies(lnslab_eval_tests lnslab)
 gtest_discover_tests(lnslab_eval_tests DISCOVERY_TIMEOUT 60)
 

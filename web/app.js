@@ -1,7 +1,7 @@
 // The page's state and wiring: the phase of the solve view's search and the worker behind it,
 // start-up from the core's catalogue (the worker's hello) and the URL hash, the views, share and
-// export, keyboard shortcuts. The instance panel, the solver controls, the solve view and the
-// Compare view are modules of their own.
+// export, keyboard shortcuts. The instance panel, the solver controls, the solve view, the
+// Compare view and the Results view are modules of their own.
 
 import { Catalogue, PARTS } from './catalogue.js';
 import { CompareView } from './compare.js';
@@ -9,13 +9,14 @@ import { $ } from './dom.js';
 import { clearError, showError } from './error_banner.js';
 import { InstancePanel } from './instance_panel.js';
 import { loadManifest } from './instances.js';
+import { ResultsView } from './results.js';
 import { SearchPhase } from './search_phase.js';
 import { copyText, curveCsv, decodeHash, download, encodeHash, nativeCommand } from './share.js';
 import { SolveView } from './solve_view.js';
 import { SolverClient } from './solver_client.js';
 import { SolverControls } from './solver_controls.js';
 
-const VIEWS = ['solve', 'compare', 'about'];
+const VIEWS = ['solve', 'compare', 'results', 'about'];
 // The headings of the About view's lists of what the registries hold.
 const PART_TITLES = Object.freeze({ init: 'Initial solvers', strategy: 'Neighborhood strategies', replan: 'Replan solvers' });
 
@@ -311,6 +312,7 @@ function wireControls() {
 
 async function main() {
   wireControls();
+  new ResultsView({ showError });
   updateButtons();
   const client = newClient();
   const [hello, manifest] = await Promise.all([client.request('hello'), loadManifest()]);

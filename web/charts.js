@@ -1,5 +1,6 @@
 // A small canvas chart for step curves (delay holds until the next improvement), several series
-// overlaid. Drawn on demand, at most once per animation frame.
+// overlaid, each optionally with a shaded band (e.g. min to max over runs). Drawn on demand, at
+// most once per animation frame.
 
 const PALETTE = ['#1f6feb', '#d1242f', '#1a7f37', '#9a6700', '#8250df', '#bf3989'];
 
@@ -35,8 +36,9 @@ export class StepChart {
     new ResizeObserver(() => this.redraw()).observe(canvas);
   }
 
-  /** Replaces the series: [{label, color, points: [[x, y], ...], extendTo}] where `extendTo`
-   * carries the last value on to that x (the run goes on without improving). */
+  /** Replaces the series: [{label, color, points: [[x, y], ...], extendTo, band}] where `extendTo`
+   * carries the last value on to that x (the run goes on without improving) and `band`
+   * ([[x, low, high], ...], optional) is shaded behind the line as steps too. */
   setSeries(series) {
     this.series = series;
     this.redraw();
@@ -61,6 +63,11 @@ export class StepChart {
         xMax = Math.max(xMax, x);
         yMin = Math.min(yMin, y);
         yMax = Math.max(yMax, y);
+      }
+      for (const [x, low, high] of s.band ?? []) {
+        xMax = Math.max(xMax, x);
+        yMin = Math.min(yMin, low);
+        yMax = Math.max(yMax, high);
       }
       if (s.extendTo) xMax = Math.max(xMax, s.extendTo);
     }
@@ -126,6 +133,17 @@ export class StepChart {
     ctx.fillText(this.yLabel, 0, 0);
     ctx.restore();
 
+    // Bands first, under every line: one translucent rectangle per step.
+    ctx.globalAlpha = 0.16;
+    for (const s of this.series) {
+      const band = s.band ?? [];
+      ctx.fillStyle = s.color;
+      for (let k = 0; k + 1 < band.length; ++k) {
+        const [x, low, high] = band[k];
+        ctx.fillRect(sx(x), sy(high), sx(band[k + 1][0]) - sx(x), sy(low) - sy(high));
+      }
+    }
+    ctx.globalAlpha = 1;
     ctx.lineWidth = 2;
     for (const s of this.series) {
       if (s.points.length === 0) continue;

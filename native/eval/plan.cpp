@@ -354,6 +354,20 @@ Result<Plan> parse_plan(const std::string& text, const PlanContext& context) {
     return plan;
 }
 
+Status check_plan_files(const Plan& plan) {
+    for (const PlanMap& map : plan.maps) {
+        std::vector<std::string> files = {map.map_path};
+        for (const int scenario : map.scenarios) files.push_back(map.scenario_path(scenario));
+        for (const std::string& file : files) {
+            std::error_code ec;
+            if (!fs::is_regular_file(file, ec)) {
+                return Status::error("maps." + map.name + ": no file '" + file + "' (set maps_root in the plan or $LNSLAB_MAPS)");
+            }
+        }
+    }
+    return Status::ok();
+}
+
 Result<Plan> load_plan(const PlanContext& context) {
     Result<std::string> text = read_text_file(context.plan_file);
     if (!text.is_ok()) return text.status();

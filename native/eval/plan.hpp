@@ -78,6 +78,10 @@ struct PlanContext {
 /// registries and parameters, so a plan that parses runs; the message names the bad field.
 Result<Plan> parse_plan(const std::string& text, const PlanContext& context);
 
+/// Fails naming the first map or scenario file of `plan` that does not exist (before a run, so a
+/// wrong maps folder is one message rather than a database of failed runs).
+Status check_plan_files(const Plan& plan);
+
 /// Reads and parses the plan file `context.plan_file`.
 Result<Plan> load_plan(const PlanContext& context);
 

@@ -228,5 +228,34 @@ TEST(EvalPlan, DryRunCountsRunsAndCoreHours) {
     EXPECT_NE(text.find("estimated 0.59 core hours left of 0.61"), std::string::npos) << text;
 }
 
+TEST(EvalPlan, MissingMapFilesAreNamedBeforeARun) {
+    const Plan plan = parsed(R"({"maps": {"lnslab-random-32-32-15": {"scen": "{map}-{scenario}.scen", "agents": [10]}},
+        "scenarios": [1, 3], "methods": [{"name": "R", "strategy": "random"}], "time_limits": [1]})");
+    EXPECT_EQ(native::check_plan_files(plan).message(),
+              "maps.lnslab-random-32-32-15: no file '" + bundled_maps() +
+                  "/lnslab-random-32-32-15-3.scen' (set maps_root in the plan or $LNSLAB_MAPS)");
+}
+
+// The plans under bench/plans parse, and their sizes are what their documentation says.
+TEST(EvalPlan, TheBenchPlansParse) {
+    struct Expected {
+        const char* file;
+        int initial;
+        int lns;
+    };
+    for (const Expected& e : {Expected{"tiny.json", 2, 6}, Expected{"paper-60s-medium-small.json", 12, 120},
+                              Expected{"paper-60s-medium-small-lnslab.json", 12, 120}, Expected{"paper-full.json", 1500, 72000}}) {
+        native::PlanContext context;
+        context.plan_file = std::string(LNSLAB_SOURCE_DIR) + "/bench/plans/" + e.file;
+        context.working_dir = "/tmp";
+        Result<Plan> plan = native::load_plan(context);
+        ASSERT_TRUE(plan.is_ok()) << plan.message();
+        const std::vector<Cell> cells = native::expand_cells(plan.value());
+        const auto initial = std::count_if(cells.begin(), cells.end(), [](const Cell& c) { return c.kind == CellKind::kInitial; });
+        EXPECT_EQ(initial, e.initial) << e.file;
+        EXPECT_EQ(static_cast<int>(cells.size()) - initial, e.lns) << e.file;
+    }
+}
+
 }  // namespace
 }  // namespace lnslab::testing

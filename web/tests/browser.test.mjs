@@ -1,6 +1,7 @@
 // The page in headless Chromium: menus and defaults from the core's registries and parameters, a
 // strategy's generated options form, load a bundled instance, solve with the arm chart, pause,
-// compare two strategies, and report a malformed map. Saves screenshots in build/web-test/.
+// compare two strategies, open a report in the Results view, and report a malformed map. Saves
+// screenshots in build/web-test/.
 //   LNSLAB_WEB (default build/web)
 
 import assert from 'node:assert/strict';
@@ -9,6 +10,7 @@ import path from 'node:path';
 import test from 'node:test';
 import { fileURLToPath } from 'node:url';
 import { numberIn, openBrowser } from './browser_support.mjs';
+import { tinyReportSummary } from './report_fixture.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const web = path.resolve(root, process.env.LNSLAB_WEB ?? 'build/web');
@@ -131,6 +133,29 @@ test('compares two strategies and fills the table', async () => {
   const replan = parameters.get('replan').default;
   assert.deepEqual(rows.map((r) => r[1].trim()).sort(), registries.strategies.slice(0, 2).map((e) => (e.choosesSize ? `${e.name}, ${replan}` : `${e.name}, M=${m}, ${replan}`)).sort());
   await page.screenshot({ path: path.join(shots, 'compare.png') });
+  assert.deepEqual(browser.errors, []);
+});
+
+test('the Results view opens a report summary and shows its curves and ranked table', async () => {
+  await page.click('#tab-results');
+  assert.equal(await page.isHidden('#results-controls'), true, 'no menus before a summary is open');
+  await page.setInputFiles('#results-file', [{ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"format": 1}') }]);
+  await page.waitForSelector('#error:not([hidden])');
+  assert.match(await page.textContent('#error'), /^broken\.json: not an lnslab report summary/);
+  await page.click('#error button');
+  const text = tinyReportSummary();
+  await page.setInputFiles('#results-file', [{ name: 'summary.json', mimeType: 'application/json', buffer: Buffer.from(text) }]);
+  await page.waitForSelector('#results-controls:not([hidden])');
+  assert.match(await page.textContent('#results-source'), /^summary\.json: 6 of 6 LNS cells done/);
+  assert.deepEqual(await page.$$eval('#results-table option', (os) => os.map((o) => o.textContent)), ['initial solver lns2, 30 s']);
+  assert.deepEqual(await page.$$eval('#results-setting option', (os) => os.map((o) => o.textContent)), ['lnslab-random-32-32-15+100']);
+  const rows = await page.$$eval('#results-rows tbody tr', (trs) => trs.map((tr) => Array.from(tr.cells, (td) => td.textContent.trim())));
+  const setting = JSON.parse(text).settings[0];
+  const ranked = [...setting.methods].sort((a, b) => a.delay_rank - b.delay_rank || a.auc_rank - b.auc_rank);
+  assert.deepEqual(rows.map((r) => [r[0], r[1], r[2], r[7]]), ranked.map((m) => [String(m.delay_rank), m.method, String(m.size), String(m.runs)]));
+  assert.deepEqual(rows.map((r) => Number(r[3].replace(/,/g, ''))), ranked.map((m) => Math.round(m.final_delay.mean * 10) / 10));
+  assert.equal(await page.$$eval('#results-rows td.first', (tds) => tds.length), 2, 'the best delay and the best AUC');
+  await page.screenshot({ path: path.join(shots, 'results.png') });
   assert.deepEqual(browser.errors, []);
 });
 
