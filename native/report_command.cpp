@@ -8,7 +8,6 @@
 #include "eval/command_output.hpp"
 #include "eval/result_db.hpp"
 #include "exit_codes.hpp"
-#include "report/report_input.hpp"
 #include "report/report_model.hpp"
 #include "report/report_writers.hpp"
 
@@ -42,9 +41,9 @@ CLI::App& add_report_command(CLI::App& app, ReportOptions& o) {
 int run_report(const ReportOptions& o) {
     Result<ResultDb> db = ResultDb::open(o.database, true);
     if (!db.is_ok()) return fail_input(db.message());
-    Result<std::vector<CellRow>> rows = db.value().rows();
-    if (!rows.is_ok()) return fail_input(rows.message());
-    const Report report = build_report(report_input(rows.value()));
+    Result<Report> built = build_report(db.value());
+    if (!built.is_ok()) return fail_input(built.message());
+    const Report& report = built.value();
     const std::string source = fs::absolute(o.database).lexically_normal().string();
     if (Status s = write_report(report, source, o.out_dir); !s.is_ok()) return fail_input(s.message());
     std::printf("%d of %d LNS cells done; report.md, best.csv, sizes.csv, initial.csv, replan.csv, overheads.csv and summary.json in %s\n",

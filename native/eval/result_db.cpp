@@ -105,36 +105,16 @@ Status run(Statement& s, const std::string& what) {
 
 std::string kind_name(CellKind kind) { return kind == CellKind::kInitial ? "initial" : "lns"; }
 
-// The result's headline numbers, stored in columns for quick queries.
-struct Headline {
-    std::optional<long long> final_delay;
-    std::optional<long long> initial_delay;
-    std::optional<double> auc_1e4;
-    std::optional<long long> iterations;
-    std::string solution_hash;
-};
-
-Headline headline(const std::string& result) {
-    Headline h;
-    if (result.empty()) return h;
+// The result as stored: compact JSON (solve writes it indented).
+std::string compact(const std::string& result) {
+    if (result.empty()) return result;
     const json j = json::parse(result, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) return h;
-    auto number = [](const json& v) { return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt; };
-    if (j.contains("final") && j["final"].contains("delay") && j["final"]["delay"].is_number_integer()) {
-        h.final_delay = j["final"]["delay"].get<long long>();
-    }
-    if (j.contains("initial") && j["initial"].contains("delay") && j["initial"]["delay"].is_number_integer()) {
-        h.initial_delay = j["initial"]["delay"].get<long long>();
-    }
-    if (j.contains("auc_1e4")) h.auc_1e4 = number(j["auc_1e4"]);
-    if (j.contains("iterations") && j["iterations"].is_number_integer()) h.iterations = j["iterations"].get<long long>();
-    if (j.contains("solution_hash") && j["solution_hash"].is_string()) h.solution_hash = j["solution_hash"].get<std::string>();
-    return h;
+    return j.is_discarded() ? result : j.dump();
 }
 
 // Binds the outcome to ?1..?14 of kSetOutcome (?15 is the key).
 void bind_outcome(Statement& s, const AttemptOutcome& o) {
-    const Headline h = headline(o.result);
+    const Headline h = headline_of(o.result);
     s.bind(1, std::string(status_name(o.status)));
     s.bind(2, o.exit_code ? std::optional<long long>(*o.exit_code) : std::nullopt);
     s.bind(3, o.signal ? std::optional<long long>(*o.signal) : std::nullopt);
@@ -148,7 +128,7 @@ void bind_outcome(Statement& s, const AttemptOutcome& o) {
     s.bind(11, h.auc_1e4);
     s.bind(12, h.iterations);
     s.bind_text_or_null(13, h.solution_hash);
-    s.bind_text_or_null(14, o.result);
+    s.bind_text_or_null(14, compact(o.result));
 }
 
 constexpr const char* kSetOutcome =
@@ -157,6 +137,24 @@ constexpr const char* kSetOutcome =
     "auc_1e4 = ?11, iterations = ?12, solution_hash = ?13, result = ?14";
 
 }  // namespace
+
+Headline headline_of(const std::string& result) {
+    Headline h;
+    if (result.empty()) return h;
+    const json j = json::parse(result, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return h;
+    auto integer = [&j](const char* a, const char* b) -> std::optional<long long> {
+        if (!j.contains(a)) return std::nullopt;
+        const json& v = b == nullptr ? j[a] : (j[a].is_object() && j[a].contains(b) ? j[a][b] : json());
+        return v.is_number_integer() ? std::optional<long long>(v.get<long long>()) : std::nullopt;
+    };
+    h.final_delay = integer("final", "delay");
+    h.initial_delay = integer("initial", "delay");
+    h.iterations = integer("iterations", nullptr);
+    if (j.contains("auc_1e4") && j["auc_1e4"].is_number()) h.auc_1e4 = j["auc_1e4"].get<double>();
+    if (j.contains("solution_hash") && j["solution_hash"].is_string()) h.solution_hash = j["solution_hash"].get<std::string>();
+    return h;
+}
 
 Result<ResultDb> ResultDb::open(const std::string& path, bool read_only) {
     sqlite3* handle = nullptr;
@@ -259,11 +257,14 @@ Status ResultDb::sync_cells(const std::vector<Cell>& cells) {
     });
 }
 
-Result<std::vector<CellRow>> ResultDb::rows() const {
-    Statement s(db_,
-                "SELECT key, kind, map, agents, scenario, seed, init_solver, method, strategy, replan, size, time_limit_s, "
-                "variant, initial_key, settings, status, attempts, exit_code, signal, message, command, started_at, "
-                "finished_at, wall_s, result, ordinal FROM cells ORDER BY ordinal, key");
+Result<std::vector<CellRow>> ResultDb::rows(bool with_results) const {
+    const std::string sql = std::string(
+                                "SELECT key, kind, map, agents, scenario, seed, init_solver, method, strategy, replan, size, "
+                                "time_limit_s, variant, initial_key, settings, status, attempts, exit_code, signal, message, "
+                                "command, started_at, finished_at, wall_s, ") +
+                            (with_results ? "result" : "NULL") +
+                            ", ordinal, final_delay, initial_delay, auc_1e4, iterations, solution_hash FROM cells ORDER BY ordinal, key";
+    Statement s(db_, sql.c_str());
     if (!s.ok()) return s.error("database");
     std::vector<CellRow> rows;
     int rc = SQLITE_ROW;
@@ -298,10 +299,26 @@ Result<std::vector<CellRow>> ResultDb::rows() const {
         o.wall_s = s.real(23);
         o.result = s.text(24);
         c.ordinal = static_cast<int>(s.integer(25));
+        Headline& h = r.headline;
+        if (!s.is_null(26)) h.final_delay = s.integer(26);
+        if (!s.is_null(27)) h.initial_delay = s.integer(27);
+        if (!s.is_null(28)) h.auc_1e4 = s.real(28);
+        if (!s.is_null(29)) h.iterations = s.integer(29);
+        h.solution_hash = s.text(30);
         rows.push_back(std::move(r));
     }
     if (rc != SQLITE_DONE) return s.error("database");
     return rows;
+}
+
+Result<std::string> ResultDb::result(const std::string& key) const {
+    Statement s(db_, "SELECT result FROM cells WHERE key = ?1");
+    if (!s.ok()) return s.error("database");
+    s.bind(1, key);
+    const int rc = s.step();
+    if (rc == SQLITE_ROW) return s.text(0);
+    if (rc == SQLITE_DONE) return std::string();
+    return s.error("database");
 }
 
 Status ResultDb::mark_running(const std::string& key, const std::string& command, const std::string& started_at) {

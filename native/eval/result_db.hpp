@@ -29,12 +29,25 @@ struct AttemptOutcome {
     std::string result;             ///< the result JSON text, when one was written
 };
 
+/// A result's headline numbers, kept in columns of their own for queries and the report.
+struct Headline {
+    std::optional<long long> final_delay;
+    std::optional<long long> initial_delay;
+    std::optional<double> auc_1e4;
+    std::optional<long long> iterations;
+    std::string solution_hash;
+};
+
+/// The headline numbers of result JSON `result` (none of them when it is not JSON).
+Headline headline_of(const std::string& result);
+
 /// A stored row: the run's fields and its latest outcome.
 struct CellRow {
     Cell cell;                      ///< guard_s and estimate_s are not stored
     CellStatus status = CellStatus::kPending;
     int attempts = 0;
-    AttemptOutcome last;            ///< last.status == status
+    AttemptOutcome last;            ///< last.status == status; last.result only when asked for
+    Headline headline;
 };
 
 /// An open database.
@@ -53,8 +66,12 @@ public:
     /// interrupted, their attempt uncounted. One transaction.
     Status sync_cells(const std::vector<Cell>& cells);
 
-    /// Every row, in plan order.
-    Result<std::vector<CellRow>> rows() const;
+    /// Every row, in plan order; their result JSON only `with_results` (results hold whole
+    /// curves: a large plan's do not fit in memory at once).
+    Result<std::vector<CellRow>> rows(bool with_results = false) const;
+
+    /// The stored result JSON of `key` ("" when there is none).
+    Result<std::string> result(const std::string& key) const;
 
     /// Marks `key` running with one more attempt.
     Status mark_running(const std::string& key, const std::string& command, const std::string& started_at);

@@ -32,48 +32,54 @@ std::map<std::string, double> overheads(const json& j) {
 
 }  // namespace
 
-ReportInput report_input(const std::vector<CellRow>& rows) {
+Result<ReportInput> report_input(const ResultDb& db) {
+    Result<std::vector<CellRow>> rows = db.rows();
+    if (!rows.is_ok()) return rows.status();
     ReportInput input;
-    for (const CellRow& row : rows) {
-        if (row.cell.kind == CellKind::kLns) ++input.lns_cells;
-        const json j = json::parse(row.last.result, nullptr, false);
-        const bool readable = !j.is_discarded() && j.is_object();
+    for (const CellRow& row : rows.value()) {
         if (row.cell.kind == CellKind::kInitial) {
             if (row.status != CellStatus::kDone && row.status != CellStatus::kUnsolved) continue;
             InitialResult r;
             r.cell = row.cell;
-            r.solved = row.status == CellStatus::kDone;
-            if (readable) {
-                if (const auto delay = number_at(j, "initial", "delay")) r.delay = *delay;
-                if (const auto t = number_at(j, "initial", "time_s")) r.time_s = *t;
-            }
-            r.solved = r.solved && readable && number_at(j, "initial", "delay").has_value();
+            r.solved = row.status == CellStatus::kDone && row.headline.initial_delay.has_value();
+            if (r.solved) r.delay = static_cast<double>(*row.headline.initial_delay);
+            Result<std::string> text = db.result(row.cell.key);
+            if (!text.is_ok()) return text.status();
+            const json j = json::parse(text.value(), nullptr, false);
+            if (!j.is_discarded() && j.is_object()) r.time_s = number_at(j, "initial", "time_s").value_or(0.0);
             input.initial.push_back(r);
             continue;
         }
-        if (row.status != CellStatus::kDone || !readable) continue;
-        const auto delay = number_at(j, "final", "delay");
-        if (!delay) continue;
+        ++input.lns_cells;
+        if (row.status != CellStatus::kDone || !row.headline.final_delay) continue;
         RunResult r;
         r.cell = row.cell;
-        r.final_delay = *delay;
-        r.initial_delay = number_at(j, "initial", "delay");
-        r.auc_1e4 = number_at(j, "auc_1e4").value_or(0.0);
-        r.iterations = number_at(j, "iterations").value_or(0.0);
-        r.core_time_s = number_at(j, "core_time_s").value_or(0.0);
+        r.final_delay = static_cast<double>(*row.headline.final_delay);
+        if (row.headline.initial_delay) r.initial_delay = static_cast<double>(*row.headline.initial_delay);
+        r.auc_1e4 = row.headline.auc_1e4.value_or(0.0);
+        r.iterations = static_cast<double>(row.headline.iterations.value_or(0));
+        input.runs.push_back(std::move(r));
+    }
+    return input;
+}
+
+RunDetail run_detail(const std::string& result, const RunResult& run) {
+    RunDetail d;
+    const json j = json::parse(result, nullptr, false);
+    if (!j.is_discarded() && j.is_object()) {
+        d.core_time_s = number_at(j, "core_time_s").value_or(0.0);
         if (j.contains("curve") && j["curve"].is_array()) {
             for (const json& p : j["curve"]) {
                 const auto t = number_at(p, "core_time_s");
                 const auto it = number_at(p, "iteration");
-                const auto d = number_at(p, "delay");
-                if (t && it && d) r.curve.push_back({*t, *it, *d});
+                const auto delay = number_at(p, "delay");
+                if (t && it && delay) d.curve.push_back({*t, *it, *delay});
             }
         }
-        if (r.curve.empty()) r.curve.push_back({0.0, 0.0, r.initial_delay.value_or(r.final_delay)});
-        r.overhead_s = overheads(j);
-        input.runs.push_back(std::move(r));
+        d.overhead_s = overheads(j);
     }
-    return input;
+    if (d.curve.empty()) d.curve.push_back({0.0, 0.0, run.initial_delay.value_or(run.final_delay)});
+    return d;
 }
 
 }  // namespace lnslab::native

@@ -38,25 +38,33 @@ SizeStats size_stats(const std::vector<const RunResult*>& runs) {
     s.runs = static_cast<int>(runs.size());
     s.delay_min = std::numeric_limits<double>::infinity();
     s.delay_max = -std::numeric_limits<double>::infinity();
-    std::map<std::string, std::pair<double, int>> overhead;
     for (const RunResult* r : runs) {
         s.delay_mean += r->final_delay;
         s.delay_min = std::min(s.delay_min, r->final_delay);
         s.delay_max = std::max(s.delay_max, r->final_delay);
         s.auc_mean += r->auc_1e4;
         s.iterations_mean += r->iterations;
-        for (const auto& [name, seconds] : r->overhead_s) {
-            if (r->core_time_s <= 0.0) continue;
-            overhead[name].first += 100.0 * seconds / r->core_time_s;
-            ++overhead[name].second;
-        }
     }
     const double n = static_cast<double>(runs.size());
     s.delay_mean /= n;
     s.auc_mean /= n;
     s.iterations_mean /= n;
-    for (const auto& [name, sum] : overhead) s.overhead_percent[name] = sum.first / sum.second;
     return s;
+}
+
+// Mean share of core time of each overhead the runs report, in %.
+std::map<std::string, double> overhead_percent(const std::vector<RunDetail>& details) {
+    std::map<std::string, std::pair<double, int>> sums;
+    for (const RunDetail& d : details) {
+        if (d.core_time_s <= 0.0) continue;
+        for (const auto& [name, seconds] : d.overhead_s) {
+            sums[name].first += 100.0 * seconds / d.core_time_s;
+            ++sums[name].second;
+        }
+    }
+    std::map<std::string, double> out;
+    for (const auto& [name, sum] : sums) out[name] = sum.first / sum.second;
+    return out;
 }
 
 // Lower mean final delay first, then lower AUC.
@@ -67,7 +75,7 @@ bool better(const SizeStats& a, const SizeStats& b) {
 
 // The delay of `run` after `x` on axis `axis` (0: core time, 1: iteration): the curve is a step
 // function holding each delay until the next improvement.
-double delay_at(const RunResult& run, int axis, double x) {
+double delay_at(const RunDetail& run, int axis, double x) {
     double delay = run.curve.front()[2];
     for (const auto& p : run.curve) {
         if (p[axis] > x) break;
@@ -76,7 +84,7 @@ double delay_at(const RunResult& run, int axis, double x) {
     return delay;
 }
 
-BandCurve band(const std::vector<const RunResult*>& runs, int axis, double end, int points) {
+BandCurve band(const std::vector<RunDetail>& runs, int axis, double end, int points) {
     BandCurve c;
     for (int k = 0; k < points; ++k) {
         double x = end * k / std::max(1, points - 1);
@@ -88,8 +96,8 @@ BandCurve band(const std::vector<const RunResult*>& runs, int axis, double end, 
         double sum = 0.0;
         double lo = std::numeric_limits<double>::infinity();
         double hi = -std::numeric_limits<double>::infinity();
-        for (const RunResult* r : runs) {
-            const double d = delay_at(*r, axis, x);
+        for (const RunDetail& r : runs) {
+            const double d = delay_at(r, axis, x);
             sum += d;
             lo = std::min(lo, d);
             hi = std::max(hi, d);
@@ -120,7 +128,7 @@ std::string agent_level(int index, int count) {
     return "level " + std::to_string(index + 1) + " of " + std::to_string(count);
 }
 
-Report build_report(const ReportInput& input, int points) {
+Result<Report> build_report(const ReportInput& input, const DetailSource& detail, int points) {
     Report report;
     report.runs = static_cast<int>(input.runs.size());
     report.lns_cells = input.lns_cells;
@@ -176,10 +184,18 @@ Report build_report(const ReportInput& input, int points) {
             MethodResult m;
             m.best = best->first;
             m.worst = worst->first;
-            m.time_curve = band(*best->second, 0, s.time_limit_s, points);
+            // The best size's runs in detail, one method at a time (curves can be long).
+            std::vector<RunDetail> details;
             double shortest = std::numeric_limits<double>::infinity();
-            for (const RunResult* r : *best->second) shortest = std::min(shortest, r->iterations);
-            m.iteration_curve = band(*best->second, 1, shortest, points);
+            for (const RunResult* r : *best->second) {
+                Result<RunDetail> d = detail(*r);
+                if (!d.is_ok()) return d.status();
+                details.push_back(std::move(d).value());
+                shortest = std::min(shortest, r->iterations);
+            }
+            m.time_curve = band(details, 0, s.time_limit_s, points);
+            m.iteration_curve = band(details, 1, shortest, points);
+            m.best.overhead_percent = overhead_percent(details);
             most_runs = std::max(most_runs, m.best.runs);
             s.methods.push_back(std::move(m));
         }
@@ -263,6 +279,17 @@ Report build_report(const ReportInput& input, int points) {
         }
     }
     return report;
+}
+
+Result<Report> build_report(const ResultDb& db, int points) {
+    Result<ReportInput> input = report_input(db);
+    if (!input.is_ok()) return input.status();
+    const DetailSource detail = [&db](const RunResult& run) -> Result<RunDetail> {
+        Result<std::string> text = db.result(run.cell.key);
+        if (!text.is_ok()) return text.status();
+        return run_detail(text.value(), run);
+    };
+    return build_report(input.value(), detail, points);
 }
 
 }  // namespace lnslab::native

@@ -5,6 +5,7 @@
 // the delay curves resampled on a common grid (mean, min, max); PP against PBS; the initial
 // solvers' delays; learned strategies' overheads.
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -27,7 +28,7 @@ struct SizeStats {
     double delay_max = 0.0;
     double auc_mean = 0.0;
     double iterations_mean = 0.0;
-    std::map<std::string, double> overhead_percent;  ///< mean of overhead / core time, in %
+    std::map<std::string, double> overhead_percent;  ///< mean of overhead / core time, in % (best sizes only)
 };
 
 /// A curve on a grid: per x the mean, min and max over runs.
@@ -98,8 +99,15 @@ struct Report {
     int lns_cells = 0;
 };
 
-/// Builds the report from `input`; curves get `points` grid points.
-Report build_report(const ReportInput& input, int points = 101);
+/// Gives a run's detail (its curve and overheads); asked once per run shown in the curves.
+using DetailSource = std::function<Result<RunDetail>(const RunResult&)>;
+
+/// Builds the report from `input`, reading the detail of the best sizes' runs from `detail`;
+/// curves get `points` grid points.
+Result<Report> build_report(const ReportInput& input, const DetailSource& detail, int points = 101);
+
+/// Builds the report of database `db`.
+Result<Report> build_report(const ResultDb& db, int points = 101);
 
 /// The label of agent count `index` (ascending) of `count` counts on a map.
 std::string agent_level(int index, int count);

@@ -68,7 +68,7 @@ std::map<std::string, native::CellRow> rows_by_key(const std::string& path) {
     std::map<std::string, native::CellRow> out;
     Result<native::ResultDb> db = native::ResultDb::open(path, true);
     if (!db.is_ok()) return out;
-    Result<std::vector<native::CellRow>> rows = db.value().rows();
+    Result<std::vector<native::CellRow>> rows = db.value().rows(true);
     if (!rows.is_ok()) return out;
     for (native::CellRow& r : rows.value()) out[r.cell.key] = std::move(r);
     return out;

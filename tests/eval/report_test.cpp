@@ -56,7 +56,9 @@ public:
         for (int k = 0; k <= 10; ++k) {
             curve.push_back({{"core_time_s", limit * k / 10}, {"iteration", iterations * k / 10}, {"delay", start - (start - end) * k / 10}});
         }
-        json result = {{"initial", {{"delay", start}}}, {"final", {{"delay", end}}}, {"auc_1e4", auc}, {"iterations", iterations},
+        // Delays and iterations are integers, as lnslab solve writes them.
+        json result = {{"initial", {{"delay", static_cast<long long>(start)}}}, {"final", {{"delay", static_cast<long long>(end)}}},
+                       {"auc_1e4", auc}, {"iterations", static_cast<long long>(iterations)},
                        {"core_time_s", limit}, {"curve", curve}};
         result.update(extra);
         add(c, status, result);
@@ -89,7 +91,7 @@ private:
 };
 
 native::Report report_of(native::ResultDb& db) {
-    return native::build_report(native::report_input(db.rows().value()), 5);
+    return native::build_report(db, 5).value();
 }
 
 // Two maps; on "warehouse" two agent counts. On empty+400 RW-PBS wins, RW (at M=8) is second;
