@@ -208,15 +208,17 @@ std::string fake_solver(const TempDir& dir) {
 
 TEST(EvalRun, FailuresAreClassifiedAndRetriedUpToTheLimit) {
     TempDir dir;
+    // Guards: 1 × 1 s + 3 s for the cells, 1 × 5 s + 3 s for the initial states (room for a
+    // loaded machine and a sanitizer build).
     const std::string plan = R"("scenarios": [1], "seeds": [0, 1, 2, 3, 4, 5], "options": {"max-iterations": 50},
-        "methods": [{"name": "RW", "strategy": "random-walk", "sizes": [4]}], "time_limits": [30],
-        "wall_guard": {"factor": 0, "slack_s": 2}, "retries": )";
+        "initial": {"time_limit": 5}, "methods": [{"name": "RW", "strategy": "random-walk", "sizes": [4]}], "time_limits": [1],
+        "wall_guard": {"factor": 1, "slack_s": 3}, "retries": )";
     write_file(dir.file("plan.json"), bundled_plan(plan + "1"));
     const std::vector<std::string> args = eval_args(dir, "run", {"--jobs", "2", "--lnslab", fake_solver(dir)});
     EXPECT_EQ(run_lnslab(args, dir.file("log")), 1) << read_file(dir.file("log"));
     auto rows = rows_by_key(dir.file("run/results.sqlite"));
     auto cell = [&rows](int seed) -> const CellRow& {
-        return rows.at("lns/lnslab-random-32-32-15/a100/s1/seed" + std::to_string(seed) + "/lns2/RW/m4/t30");
+        return rows.at("lns/lnslab-random-32-32-15/a100/s1/seed" + std::to_string(seed) + "/lns2/RW/m4/t1");
     };
     EXPECT_EQ(cell(0).status, CellStatus::kDone);
     EXPECT_EQ(cell(0).attempts, 1);
@@ -229,7 +231,7 @@ TEST(EvalRun, FailuresAreClassifiedAndRetriedUpToTheLimit) {
     EXPECT_EQ(cell(2).last.message, "exit code 2: lnslab: error: --warp: unknown setting");
     EXPECT_EQ(cell(3).status, CellStatus::kOom);
     EXPECT_EQ(cell(4).status, CellStatus::kTimeout);
-    EXPECT_EQ(cell(4).last.message, "killed by the wall-clock guard after 2 s");
+    EXPECT_EQ(cell(4).last.message, "killed by the wall-clock guard after 4 s");
     EXPECT_EQ(cell(4).attempts, 2);
     const CellRow& unsolved = rows.at("init/lnslab-random-32-32-15/a100/s1/seed5/lns2");
     EXPECT_EQ(unsolved.status, CellStatus::kUnsolved);
