@@ -31,7 +31,7 @@ Status run_pool(const Plan& plan, std::deque<Cell>& queue, int jobs, const std::
         // A child that ended on its own just before the kill keeps its own outcome.
         if (cause != EndCause::kExited && !(exit.signaled && exit.code == SIGKILL)) cause = EndCause::kExited;
         const AttemptOutcome outcome = finish_cell(run, exit, cause, monotonic_seconds());
-        progress.finished(run.cell.key, outcome);
+        progress.finished(run.cell.key, outcome, run.cell.estimate_s);
         bool again = false;
         if (Status s = hooks.finished(run.cell, outcome, again); !s.is_ok()) {
             if (failure.is_ok()) failure = s;

@@ -87,7 +87,7 @@ Result<LocalRunSummary> run_local(const Plan& plan, const std::vector<Cell>& cel
         for (const Cell& c : no_initial) {
             const AttemptOutcome outcome = no_initial_outcome(c);
             if (Status s = db.set_status(c.key, outcome.status, outcome.message); !s.is_ok()) return s;
-            progress.finished(c.key, outcome);
+            progress.finished(c.key, outcome, 0.0);
         }
         std::deque<Cell> queue(runnable.begin(), runnable.end());
         if (Status s = run_pool(plan, queue, options.jobs, options.lnslab, signals, hooks, progress); !s.is_ok()) {

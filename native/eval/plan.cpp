@@ -67,7 +67,6 @@ public:
         }
         return Status::ok();
     }
-    const std::string& where() const { return where_; }
 
 private:
     const json& object_;
@@ -279,9 +278,12 @@ Result<Plan> parse_plan(const std::string& text, const PlanContext& context) {
     if (Status s = read_string(f, "name", plan.name); !s.is_ok()) return s;
     if (!plain_name(plan.name)) return f.error("name", "letters, digits and _ - . + only");
 
-    std::string maps_root = !context.maps_env.empty() ? context.maps_env : context.default_maps;
-    if (Status s = read_string(f, "maps_root", maps_root); !s.is_ok()) return s;
-    maps_root = absolute_from(plan_dir, maps_root);
+    // The plan's folder, else $LNSLAB_MAPS (relative to where lnslab runs), else the build's.
+    std::string maps_root = absolute_from(context.working_dir, !context.maps_env.empty() ? context.maps_env : context.default_maps);
+    if (const json* root_field = f.get("maps_root")) {
+        if (!root_field->is_string()) return f.error("maps_root", "must be a string");
+        maps_root = absolute_from(plan_dir, root_field->get<std::string>());
+    }
 
     std::vector<int> scenarios;
     if (Status s = read_integer_list(f, "scenarios", scenarios, 1, true); !s.is_ok()) return s;

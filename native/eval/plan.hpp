@@ -71,7 +71,7 @@ struct PlanContext {
     std::string plan_file;           ///< as given on the command line
     std::string maps_env;            ///< $LNSLAB_MAPS, empty when unset
     std::string default_maps;        ///< the build's default maps folder
-    std::string working_dir;         ///< the default run folder is <working_dir>/runs/<name>
+    std::string working_dir;         ///< where relative run folders and $LNSLAB_MAPS start
 };
 
 /// Parses plan `text` (JSON). Every name, option and value is checked against the core's

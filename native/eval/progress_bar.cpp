@@ -35,9 +35,13 @@ std::string format_duration(double seconds) {
 ProgressBar::ProgressBar(int total, int done, int failed, bool terminal)
     : total_(total), done_(done), failed_(failed), terminal_(terminal), started_(monotonic_seconds()) {}
 
-void ProgressBar::finished(const std::string& key, const AttemptOutcome& o) {
+void ProgressBar::finished(const std::string& key, const AttemptOutcome& o, double estimate_s) {
     const bool ok = o.status == CellStatus::kDone;
-    if (ok) ++done_;
+    if (ok) {
+        ++done_;
+        finished_estimate_s_ += estimate_s;
+        finished_wall_s_ += o.wall_s;
+    }
     if (is_retryable_failure(o.status) || o.status == CellStatus::kUnsolved) ++failed_;
     if (terminal_ && (ok || o.status == CellStatus::kInterrupted)) return;
     clear_bar();
@@ -62,9 +66,10 @@ void ProgressBar::draw(int running, double remaining_s, int jobs) {
     last_draw_ = monotonic_seconds();
     const int filled = total_ > 0 ? kBarWidth * done_ / total_ : kBarWidth;
     const std::string bar = std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(kBarWidth - filled), '.');
+    const double pace = finished_estimate_s_ > 0.0 ? std::clamp(finished_wall_s_ / finished_estimate_s_, 0.01, 10.0) : 1.0;
     std::fprintf(stderr, "\r[%s] %d/%d done, %d failed, %d running, %s elapsed, ETA %s \x1b[K", bar.c_str(), done_, total_,
                  failed_, running, format_duration(last_draw_ - started_).c_str(),
-                 format_duration(remaining_s / std::max(1, jobs)).c_str());
+                 format_duration(pace * remaining_s / std::max(1, jobs)).c_str());
     std::fflush(stderr);
     drawn_ = true;
 }

@@ -15,10 +15,11 @@ public:
     /// chooses the bar over lines.
     ProgressBar(int total, int done, int failed, bool terminal);
 
-    /// Reports that `key` ended with `outcome`.
-    void finished(const std::string& key, const AttemptOutcome& outcome);
+    /// Reports that `key` ended with `outcome`; `estimate_s` is what the plan expected it to take.
+    void finished(const std::string& key, const AttemptOutcome& outcome, double estimate_s);
     /// Redraws the bar (terminal only, at most a few times a second) with `running` runs in flight
-    /// and `remaining_s` estimated seconds of work left across `jobs` processes.
+    /// and `remaining_s` estimated seconds of work left across `jobs` processes. The ETA scales
+    /// the estimate by how long finished runs took against theirs (iteration limits end early).
     void tick(int running, double remaining_s, int jobs);
     /// Ends the bar's line.
     void finish();
@@ -37,6 +38,8 @@ private:
     int last_running_ = 0;
     double last_remaining_s_ = 0.0;
     int last_jobs_ = 1;
+    double finished_estimate_s_ = 0.0;
+    double finished_wall_s_ = 0.0;
 };
 
 /// `seconds` as "1:02:03" (hours may exceed 24).

@@ -14,6 +14,7 @@
 namespace lnslab::testing {
 namespace {
 
+namespace fs = std::filesystem;
 using native::Cell;
 using native::CellKind;
 using native::Plan;
@@ -105,7 +106,7 @@ TEST(EvalPlan, RunFolderDefaultsToRunsAndTheName) {
     ASSERT_TRUE(plan.is_ok()) << plan.message();
     EXPECT_EQ(plan.value().name, "paper-60s");
     EXPECT_EQ(plan.value().run_dir, "/work/here/runs/paper-60s");
-    EXPECT_EQ(plan.value().maps[0].map_path, dir.file("m.map")) << "relative folders start at the plan's folder";
+    EXPECT_EQ(plan.value().maps[0].map_path, "/work/here/m.map") << "no maps folder at all: the working folder";
 }
 
 TEST(EvalPlan, MapsFolderComesFromTheEnvironmentBeforeTheDefault) {
@@ -119,6 +120,16 @@ TEST(EvalPlan, MapsFolderComesFromTheEnvironmentBeforeTheDefault) {
         context);
     ASSERT_TRUE(plan.is_ok()) << plan.message();
     EXPECT_EQ(plan.value().maps[0].map_path, "/from/env/m.map");
+    context.maps_env = "shared/maps";
+    context.working_dir = "/repo";
+    plan = native::parse_plan(
+        R"({"maps": {"m": {"agents": [1]}}, "scenarios": [1], "methods": [{"name": "R", "strategy": "random"}], "time_limits": [1]})",
+        context);
+    EXPECT_EQ(plan.value().maps[0].map_path, "/repo/shared/maps/m.map") << "a relative $LNSLAB_MAPS starts where lnslab runs";
+    plan = native::parse_plan(
+        R"({"maps_root": "../maps", "maps": {"m": {"agents": [1]}}, "scenarios": [1], "methods": [{"name": "R", "strategy": "random"}], "time_limits": [1]})",
+        context);
+    EXPECT_EQ(plan.value().maps[0].map_path, fs::path(dir.path()).parent_path().string() + "/maps/m.map") << "the plan's own folder wins, relative to the plan";
 }
 
 TEST(EvalPlan, BadPlansNameTheField) {
