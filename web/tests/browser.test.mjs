@@ -137,6 +137,7 @@ test('compares two strategies and fills the table', async () => {
 });
 
 test('the Results view opens a report summary and shows its curves and ranked table', async () => {
+  await openPage();
   await page.click('#tab-results');
   assert.equal(await page.isHidden('#results-controls'), true, 'no menus before a summary is open');
   await page.setInputFiles('#results-file', [{ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"format": 1}') }]);
