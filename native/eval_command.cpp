@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "eval/command_output.hpp"
 #include "eval/local_runner.hpp"
 #include "eval/plan_estimate.hpp"
 #include "eval/run_lock.hpp"
@@ -71,6 +72,17 @@ int run_dry(const Plan& plan, const std::vector<Cell>& cells, int jobs) {
 int run_status(const Plan& plan, const std::vector<Cell>& cells) {
     std::fputs(slurm_status_text(plan, cells, stored_rows(plan)).c_str(), stdout);
     return kExitOk;
+}
+
+// A plan with profiles needs a solver that has --profile: better one message now than every
+// run failing on it.
+Status check_profile_support(const Plan& plan, const std::string& lnslab) {
+    bool profiles = !plan.initial.profile.empty();
+    for (const PlanMethod& m : plan.methods) profiles |= !m.profile.empty();
+    if (!profiles) return Status::ok();
+    const CommandOutput help = capture_command({lnslab, "solve", "--help"});
+    if (help.output.find("--profile") != std::string::npos) return Status::ok();
+    return Status::error("the plan sets a profile, but '" + lnslab + " solve' has no --profile option");
 }
 
 // Opens the database under the run folder's lock, with rows for every cell of the plan.
@@ -147,7 +159,7 @@ CLI::App& add_eval_command(CLI::App& app, EvalOptions& o) {
     CLI::App& cmd = *app.add_subcommand("eval", "Run an evaluation plan: fixed initial states, one lnslab solve per cell, results in SQLite");
     cmd.add_option("plan", o.plan, "The plan (JSON; see bench/plans/README.md)")->required();
     cmd.add_option("--run-dir", o.run_dir, "Run folder (database, initial states, logs); default the plan's run_dir or runs/<name>");
-    cmd.add_option("--jobs,-j", o.jobs, "Runs at once on this machine")->check(positive());
+    cmd.add_option("--jobs,-j", o.jobs, "Runs at once on this machine")->check(positive())->capture_default_str();
     cmd.add_flag("--dry-run", o.dry_run, "Print the number of runs and the estimated core hours, run nothing");
     cmd.add_option("--memory-cap", o.memory_cap_mib, "Address-space cap of every run in MiB (0: none); default the plan's")
         ->check(CLI::NonNegativeNumber);
@@ -177,6 +189,7 @@ int run_eval(const EvalOptions& o) {
     if (o.status) return run_status(plan.value(), cells);
     if (!o.collect) {
         if (Status s = check_plan_files(plan.value()); !s.is_ok()) return fail(o.plan + ": " + s.message());
+        if (Status s = check_profile_support(plan.value(), lnslab); !s.is_ok()) return fail(o.plan + ": " + s.message());
     }
     Result<OpenRun> run = open_run(plan.value(), cells);
     if (!run.is_ok()) return fail(run.message());

@@ -284,6 +284,18 @@ TEST(EvalRun, OneRunnerPerRunFolder) {
     native::wait_child(first.value());
 }
 
+TEST(EvalRun, AProfileNeedsASolverThatHasIt) {
+    TempDir dir;
+    write_file(dir.file("plan.json"), bundled_plan(R"("scenarios": [1], "profile": "paper",
+        "methods": [{"name": "RW", "strategy": "random-walk", "sizes": [4]}], "time_limits": [1])"));
+    write_file(dir.file("old-lnslab.sh"), "#!/bin/sh\necho 'Usage: lnslab solve [OPTIONS]'\n");
+    fs::permissions(dir.file("old-lnslab.sh"), fs::perms::owner_all);
+    EXPECT_EQ(run_lnslab(eval_args(dir, "run", {"--lnslab", dir.file("old-lnslab.sh")}), dir.file("log")), 2);
+    EXPECT_EQ(read_file(dir.file("log")), "lnslab: error: " + dir.file("plan.json") + ": the plan sets a profile, but '" +
+                                              dir.file("old-lnslab.sh") + " solve' has no --profile option\n");
+    EXPECT_FALSE(fs::exists(dir.file("run"))) << "nothing ran";
+}
+
 TEST(EvalRun, DryRunTouchesNothing) {
     TempDir dir;
     write_file(dir.file("plan.json"), kResumePlan);
