@@ -3,8 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "eval_command.hpp"
 #include "exit_codes.hpp"
 #include "gen_command.hpp"
+#include "report_command.hpp"
 #include "solve_command.hpp"
 
 int main(int argc, char** argv) {
@@ -14,8 +16,12 @@ int main(int argc, char** argv) {
     SolveOptions solve;
     GenMapOptions gen_map;
     GenScenarioOptions gen_scenario;
+    EvalOptions eval;
+    ReportOptions report;
     CLI::App& solve_cmd = add_solve_command(app, solve);
     CLI::App& gen_cmd = add_gen_command(app, gen_map, gen_scenario);
+    CLI::App& eval_cmd = add_eval_command(app, eval);
+    CLI::App& report_cmd = add_report_command(app, report);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -27,6 +33,8 @@ int main(int argc, char** argv) {
         return kExitUsage;
     }
     if (solve_cmd.parsed()) return run_solve(solve);
+    if (eval_cmd.parsed()) return run_eval(eval);
+    if (report_cmd.parsed()) return run_report(report);
     if (gen_cmd.parsed()) {
         if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
         return run_gen_scenario(gen_scenario);
