@@ -1,4 +1,5 @@
-// Building the BFS distance table of one agent (the per-agent cost of loading an instance).
+// One agent's whole distance row: a full BFS from its goal (the most a planner ever makes the
+// lazy table search for one agent).
 
 #include <benchmark/benchmark.h>
 
@@ -14,11 +15,17 @@ void distance_table(benchmark::State& state, const LoadedScene* scene) {
         return;
     }
     const Instance& instance = scene->instance;
+    const auto grid = std::make_shared<const Grid>(instance.grid());
     int agent = 0;
     for (auto _ : state) {
         const int goal = instance.agent(agent).goal;
-        const DistanceTable table(instance.grid(), std::span<const int>(&goal, 1));
-        benchmark::DoNotOptimize(table.distance(0, instance.grid(), instance.agent(agent).start));
+        const DistanceTable table(grid, std::span<const int>(&goal, 1));
+        const DistanceRow row = table.row(0);
+        int farthest = 0;
+        for (int v = 0; v < instance.grid().cell_count(); ++v) {
+            if (const int d = row[v]; d != kUnreachable && d > farthest) farthest = d;
+        }
+        benchmark::DoNotOptimize(farthest);
         agent = (agent + 1) % instance.agent_count();
     }
 }

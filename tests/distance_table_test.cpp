@@ -34,6 +34,8 @@ std::vector<int> brute_force(const Grid& g, int source) {
     return d;
 }
 
+std::shared_ptr<const Grid> shared(const Grid& g) { return std::make_shared<const Grid>(g); }
+
 TEST(DistanceTable, MatchesBruteForceOnRandomMaps) {
     Rng rng(11);
     for (int trial = 0; trial < 30; ++trial) {
@@ -42,27 +44,56 @@ TEST(DistanceTable, MatchesBruteForceOnRandomMaps) {
         for (int v = 0; v < g.cell_count() && goals.size() < 5; ++v) {
             if (g.passable(v) && rng.chance(0.3)) goals.push_back(v);
         }
-        const DistanceTable table(g, goals);
-        for (std::size_t i = 0; i < goals.size(); ++i) {
-            const std::vector<int> expected = brute_force(g, goals[i]);
+        // Dense rows, and chunked rows in a budget of one chunk, so rows are dropped and searched
+        // again as lookups alternate between goals.
+        for (const std::size_t budget : {kDefaultDistanceMemory, std::size_t{1}}) {
+            const DistanceTable table(shared(g), goals, budget);
+            EXPECT_EQ(table.dense(), budget == kDefaultDistanceMemory);
+            std::vector<std::vector<int>> expected;
+            for (const int goal : goals) expected.push_back(brute_force(g, goal));
             for (int v = 0; v < g.cell_count(); ++v) {
-                ASSERT_EQ(table.distance(static_cast<int>(i), g, v), expected[static_cast<std::size_t>(v)])
-                    << "trial " << trial << " goal " << goals[i] << " cell " << v;
+                for (std::size_t i = 0; i < goals.size(); ++i) {
+                    ASSERT_EQ(table.distance(static_cast<int>(i), v), expected[i][static_cast<std::size_t>(v)])
+                        << "trial " << trial << " goal " << goals[i] << " cell " << v << " budget " << budget;
+                }
+            }
+            if (budget == 1 && goals.size() > 1) {
+                EXPECT_GT(table.evictions(), 0);
             }
         }
     }
 }
 
-TEST(DistanceTable, TwoBytesPerFreeCellPerGoal) {
-    const Grid g = generate_empty_map(50, 40).value();
-    const std::vector<int> goals = {0, 7, 99};
-    const DistanceTable table(g, goals);
-    // Rows hold one extra slot shared by blocked cells.
-    EXPECT_EQ(table.memory_bytes(), (50u * 40u + 1u) * 3u * 2u);
-    EXPECT_EQ(table.distance(1, g, g.vertex(39, 49)), 39 + 42);
+TEST(DistanceTable, SearchesOnlyAsFarAsLookupsNeed) {
+    const Grid g = generate_empty_map(1000, 1000).value();
+    const std::vector<int> goals = {g.vertex(500, 500)};
+    const DistanceTable table(shared(g), goals, 1 << 20);  // too small for a dense row: chunks
+    ASSERT_FALSE(table.dense());
+    EXPECT_EQ(table.distance(0, g.vertex(503, 501)), 4);
+    // A BFS to radius 5 touches a handful of rows of the map, not the million cells.
+    EXPECT_LT(table.memory_bytes(), std::size_t{64} << 10);
+    EXPECT_EQ(table.distance(0, g.vertex(0, 0)), 1000);
+    EXPECT_EQ(table.distance(0, g.vertex(999, 999)), 998);
 }
 
-TEST(DistanceTable, LongCorridorsSwitchToWideStorage) {
+TEST(DistanceTable, DenseRowsTakeTwoBytesPerFreeCell) {
+    const Grid g = generate_empty_map(50, 40).value();
+    const std::vector<int> goals = {0, 7, 99};
+    const DistanceTable table(shared(g), goals);
+    ASSERT_TRUE(table.dense());
+    // Rows are made when first read and hold one extra slot shared by blocked cells.
+    const std::size_t row_bytes = (50u * 40u + 1u) * 2u;
+    const std::size_t empty = table.memory_bytes();
+    EXPECT_LT(empty, row_bytes);
+    EXPECT_EQ(table.distance(1, g.vertex(39, 49)), 39 + 42);
+    const std::size_t one = table.memory_bytes();
+    EXPECT_GE(one, empty + row_bytes);
+    EXPECT_EQ(table.distance(2, 5), 1 + 44);
+    EXPECT_GE(table.memory_bytes(), one + row_bytes);
+    EXPECT_LT(table.memory_bytes(), empty + 5 * row_bytes);  // two rows and their BFS frontiers
+}
+
+TEST(DistanceTable, LongCorridorsKeepFourByteDistances) {
     // A serpentine corridor longer than 65534 steps: distances do not fit in 2 bytes.
     const int width = 400;
     const int height = 401;
@@ -73,13 +104,18 @@ TEST(DistanceTable, LongCorridorsSwitchToWideStorage) {
     }
     const Grid g(width, height, passable);
     const std::vector<int> goals = {0};
-    const DistanceTable table(g, goals);
-    const int far = g.vertex(height - 1, (((height - 1) / 2) % 2 == 0) ? width - 1 : 0);
-    // 200 laps of (row + 2 connector steps) and the last row: 200 * (width + 1) + width - 1.
-    EXPECT_EQ(table.distance(0, g, far), 200 * (width + 1) + width - 1);
-    EXPECT_EQ(table.distance(0, g, g.vertex(2, width - 1)), width + 1);
-    EXPECT_EQ(table.distance(0, g, g.vertex(1, 0)), kUnreachable);  // blocked cell
-    EXPECT_EQ(table.memory_bytes(), static_cast<std::size_t>(g.free_cell_count() + 1) * 4u);
+    std::vector<int> expected;
+    std::vector<int> queue;
+    breadth_first_distances(g, 0, expected, queue);
+    for (const std::size_t budget : {kDefaultDistanceMemory, std::size_t{1}}) {
+        const DistanceTable table(shared(g), goals, budget);
+        const int far = g.vertex(height - 1, (((height - 1) / 2) % 2 == 0) ? width - 1 : 0);
+        // 200 laps of (row + 2 connector steps) and the last row: 200 * (width + 1) + width - 1.
+        EXPECT_EQ(table.distance(0, far), 200 * (width + 1) + width - 1);
+        EXPECT_EQ(table.distance(0, g.vertex(2, width - 1)), width + 1);
+        EXPECT_EQ(table.distance(0, g.vertex(1, 0)), kUnreachable);  // blocked cell
+        for (int v = 0; v < g.cell_count(); v += 7) ASSERT_EQ(table.distance(0, v), expected[static_cast<std::size_t>(v)]);
+    }
 }
 
 }  // namespace

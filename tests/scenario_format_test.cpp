@@ -94,8 +94,12 @@ TEST(ScenarioFormat, BenchmarkScenariosLoad) {
     // First line of den520d-random-1.scen, checked by hand: x = column, y = row.
     const auto first = parse_scenario(testing::read_file(testing::maps_dir() + "/den520d-random-1.scen")).value()[0];
     EXPECT_EQ(r.value().agent(0).start, first.start_y * 256 + first.start_x);
-    // 2 bytes per free cell per agent: den520d with 900 agents needs about 51 MB.
-    EXPECT_EQ(r.value().distance_memory_bytes(), 900u * (28178u + 1u) * 2u);
+    // At most 2 bytes per free cell per agent, rows made as they are read: den520d with 900 agents
+    // needs about 51 MB once every row has been read, plus the open lists of unfinished searches.
+    EXPECT_TRUE(r.value().distance_table().dense());
+    for (int i = 0; i < 900; ++i) EXPECT_EQ(r.value().distances_to_goal(i)[r.value().agent(i).start], r.value().shortest_cost(i));
+    EXPECT_GE(r.value().distance_memory_bytes(), 900u * (28178u + 1u) * 2u);
+    EXPECT_LE(r.value().distance_memory_bytes(), 900u * (28178u + 1u) * 2u * 3u / 2u);  // and open lists
 }
 
 }  // namespace

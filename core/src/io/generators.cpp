@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "lnslab/search/distance_table.hpp"
 #include "lnslab/io/map_format.hpp"
+#include "lnslab/search/distance_table.hpp"
 
 namespace lnslab {
 namespace {
@@ -118,13 +118,13 @@ Result<std::vector<ScenarioEntry>> generate_scenario(const Grid& grid, const std
     }
     std::vector<ScenarioEntry> entries;
     entries.reserve(static_cast<std::size_t>(agents));
-    std::vector<int> distances;
-    std::vector<int> queue;
+    // Each goal's BFS stops at its start; a small budget keeps few rows at a time.
+    const DistanceTable distances(std::make_shared<const Grid>(grid), std::span<const int>(goals.data(), n),
+                                  std::size_t{64} << 20, std::span<const int>(starts.data(), n));
     for (int i = 0; i < agents; ++i) {
         const int s = starts[static_cast<std::size_t>(i)];
         const int g = goals[static_cast<std::size_t>(i)];
-        breadth_first_distances(grid, g, distances, queue);
-        const int d = distances[static_cast<std::size_t>(s)];
+        const int d = distances.source_distance(i);
         ScenarioEntry e;
         e.bucket = d / 4;
         e.map_name = map_name;

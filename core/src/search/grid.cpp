@@ -1,5 +1,6 @@
 #include "lnslab/search/grid.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace lnslab {
@@ -10,9 +11,20 @@ Grid::Grid(int width, int height, std::vector<std::uint8_t> cells)
     neighbors_.assign(count * 4, kNoVertex);
     neighbor_free_index_.assign(count * 4, 0);
     degree_.assign(count, 0);
+    mask_.assign(count, 0);
     free_index_.assign(count, 0);
-    for (int v = 0; v < cell_count(); ++v) {
-        if (passable_[static_cast<std::size_t>(v)]) free_index_[static_cast<std::size_t>(v)] = free_cells_++;
+    // Free cells are numbered tile by tile (kTile x kTile squares, row-major within a tile), so
+    // a table over free cells stores a compact region of the map in a compact range of indices.
+    constexpr int kTile = 32;
+    for (int top = 0; top < height_; top += kTile) {
+        for (int left = 0; left < width_; left += kTile) {
+            for (int r = top; r < std::min(top + kTile, height_); ++r) {
+                for (int c = left; c < std::min(left + kTile, width_); ++c) {
+                    const int v = vertex(r, c);
+                    if (passable_[static_cast<std::size_t>(v)]) free_index_[static_cast<std::size_t>(v)] = free_cells_++;
+                }
+            }
+        }
     }
     for (int v = 0; v < cell_count(); ++v) {
         if (!passable_[static_cast<std::size_t>(v)]) free_index_[static_cast<std::size_t>(v)] = free_cells_;
@@ -28,6 +40,7 @@ Grid::Grid(int width, int height, std::vector<std::uint8_t> cells)
             const int nr = r + kRowStep[k];
             const int nc = c + kColumnStep[k];
             if (contains(nr, nc) && passable(vertex(nr, nc))) {
+                mask_[static_cast<std::size_t>(v)] |= static_cast<std::uint8_t>(1 << k);
                 neighbor_free_index_[static_cast<std::size_t>(v) * 4 + found] = free_index(vertex(nr, nc));
                 neighbors_[static_cast<std::size_t>(v) * 4 + found++] = vertex(nr, nc);
             }

@@ -48,11 +48,19 @@ public:
     }
     /// Number of passable 4-neighbours of `v`.
     int degree(int v) const { return degree_[static_cast<std::size_t>(v)]; }
+    /// Which 4-neighbours of `v` are passable, one bit each: kUp, kLeft, kRight, kDown. Scans
+    /// over many cells (breadth-first searches) read this byte instead of the neighbour lists.
+    std::uint8_t neighbor_mask(int v) const { return mask_[static_cast<std::size_t>(v)]; }
+    static constexpr std::uint8_t kUp = 1;
+    static constexpr std::uint8_t kLeft = 2;
+    static constexpr std::uint8_t kRight = 4;
+    static constexpr std::uint8_t kDown = 8;
     /// True when `u` and `v` are passable 4-neighbours.
     bool adjacent(int u, int v) const;
 
     /// Dense index of passable vertex `v` in [0, free_cell_count()); blocked cells all map to
-    /// free_cell_count(). Tables over free cells (distances) are indexed by it.
+    /// free_cell_count(). Tables over free cells (distances) are indexed by it. Cells are numbered
+    /// by 32 x 32 tiles, so nearby cells have nearby indices.
     int free_index(int v) const { return free_index_[static_cast<std::size_t>(v)]; }
     /// free_index() of each of neighbors(v), in the same order (saves a lookup in hot loops).
     std::span<const std::int32_t> neighbor_free_indices(int v) const {
@@ -72,6 +80,7 @@ private:
     std::vector<std::int32_t> neighbors_;  // 4 slots per vertex, first degree_[v] used
     std::vector<std::int32_t> neighbor_free_index_;  // free_index() of each entry of neighbors_
     std::vector<std::uint8_t> degree_;
+    std::vector<std::uint8_t> mask_;
     std::vector<std::int32_t> free_index_;
 };
 
