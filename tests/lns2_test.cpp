@@ -1,4 +1,7 @@
 #include "init/lns2.hpp"
+#include "init/collision_graph.hpp"
+#include "init/collision_table.hpp"
+#include "init/lns2_neighborhoods.hpp"
 
 #include <gtest/gtest.h>
 
@@ -155,6 +158,55 @@ TEST(Lns2, IsOfferedAsAnInitialSolver) {
     InitialSolveStats stats;
     ASSERT_TRUE(solve_initial("lns2", inst, rng, Deadline(clock, 1.0), solution, stats).is_ok());
     EXPECT_TRUE(validate_solution(inst, solution).ok());
+}
+
+// The target heuristic widens a small neighborhood with owners of goals that members' paths
+// cross; it stops short of the size only when no member's path crosses a goal of an agent left
+// out (a member that added one owner may still offer more: its path can cross several goals).
+TEST(Lns2, TargetNeighborhoodsWidenUntilNoMemberCrossesAGoalLeftOut) {
+    const Instance instance = crowded_instance();
+    const int n = instance.agent_count();
+    // Every agent on a shortest path, ignoring the others: many collisions.
+    Sipp sipp(instance);
+    const PathTable empty(instance.grid().cell_count());
+    Solution solution(static_cast<std::size_t>(n));
+    for (int a = 0; a < n; ++a) ASSERT_TRUE(sipp.plan(a, empty, kForever, solution[static_cast<std::size_t>(a)]));
+    CollisionTable table(instance.grid().cell_count());
+    CollisionGraph graph(n);
+    AgentSet colliding(n);
+    for (int a = 0; a < n; ++a) {
+        colliding.clear();
+        table.collect_colliding_agents(solution[static_cast<std::size_t>(a)], colliding);
+        for (const int b : colliding.members()) graph.add(a, b);
+        table.insert(a, solution[static_cast<std::size_t>(a)]);
+    }
+    std::vector<int> goal_owner(static_cast<std::size_t>(instance.grid().cell_count()), kNoAgent);
+    for (int a = 0; a < n; ++a) goal_owner[static_cast<std::size_t>(instance.agent(a).goal)] = a;
+    const CollisionView view{instance, solution, table, graph, goal_owner, 0};
+    RepairNeighborhoods neighborhoods(instance);
+    AgentSet out(n);
+    int reached_size = 0;
+    for (std::uint64_t seed = 0; seed < 300; ++seed) {
+        Rng rng(seed);
+        const int size = 4 << (seed % 4);
+        neighborhoods.select(RepairHeuristic::kTarget, view, size, rng, out);
+        ASSERT_LE(out.size(), size);
+        // Short of the size with one member: nobody visits its start or owns a goal on its way,
+        // and the published code returns it alone. A size-4 neighborhood may also come from
+        // start visitors and goal owners that overlap, before any widening.
+        if (out.size() == 1 || size == 4) continue;
+        for (const int member : out.members()) {
+            for (const int v : solution[static_cast<std::size_t>(member)]) {
+                const int owner = goal_owner[static_cast<std::size_t>(v)];
+                EXPECT_TRUE(owner == kNoAgent || out.contains(owner))
+                    << "seed " << seed << " size " << size << " got " << out.size() << ": member " << member
+                    << " crosses the goal of " << owner << ", left out";
+            }
+        }
+    }
+    // Start visitors and goal owners on the way are a few agents: the larger sizes are reached by
+    // widening.
+    EXPECT_GT(reached_size, 100);
 }
 
 }  // namespace

@@ -190,18 +190,24 @@ void RepairNeighborhoods::select_by_targets(const CollisionView& view, int size,
     if (starts_.empty() && targets_.empty()) return;
     for (const int a : targets_) out.insert(a);
     for (const int a : starts_) out.insert(a);
-    // Widen with owners of goals that members' paths cross, until every member has been tried
-    // (a tried member offers nothing later: its path is fixed and the neighborhood only grows).
-    tabu_.clear();  // here: the members tried
+    // Widen with owners of goals that members' paths cross: a random member adds one such owner
+    // not in yet. A member whose path crosses no goal left out is spent for good (paths are fixed
+    // and the neighborhood only grows), but one that added an owner may offer more later, so it
+    // stays in the draw. Ends at the size or when every member is spent.
+    tabu_.clear();  // here: the members spent
     while (out.size() < size && tabu_.size() < out.size()) {
         const int member = out.members()[pick(static_cast<std::size_t>(out.size()), rng)];
-        if (!tabu_.insert(member)) continue;
+        if (tabu_.contains(member)) continue;
         scratch_.clear();
         for (const int v : view.solution[static_cast<std::size_t>(member)]) {
             const int owner = view.goal_owner[static_cast<std::size_t>(v)];
             if (owner != kNoAgent && !out.contains(owner)) scratch_.push_back(owner);
         }
-        if (!scratch_.empty()) out.insert(scratch_[pick(scratch_.size(), rng)]);
+        if (scratch_.empty()) {
+            tabu_.insert(member);
+        } else {
+            out.insert(scratch_[pick(scratch_.size(), rng)]);
+        }
     }
 }
 
