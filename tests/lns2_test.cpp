@@ -191,6 +191,8 @@ TEST(Lns2, TargetNeighborhoodsWidenUntilNoMemberCrossesAGoalLeftOut) {
         const int size = 4 << (seed % 4);
         neighborhoods.select(RepairHeuristic::kTarget, view, size, rng, out);
         ASSERT_LE(out.size(), size);
+        reached_size += out.size() == size && size >= 8;
+        if (out.size() == size) continue;
         // Short of the size with one member: nobody visits its start or owns a goal on its way,
         // and the published code returns it alone. A size-4 neighborhood may also come from
         // start visitors and goal owners that overlap, before any widening.
