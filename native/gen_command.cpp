@@ -39,6 +39,7 @@ CLI::App& add_gen_command(CLI::App& app, GenMapOptions& m, GenScenarioOptions& s
 }
 
 int run_gen_map(const GenMapOptions& m) {
+    current_activity() = "generating the map";
     Rng rng(m.seed);
     Result<Grid> grid = m.kind == "empty"  ? generate_empty_map(m.width, m.height)
                         : m.kind == "random" ? generate_random_map(m.width, m.height, m.obstacle_percent, rng)
@@ -51,6 +52,7 @@ int run_gen_map(const GenMapOptions& m) {
 }
 
 int run_gen_scenario(const GenScenarioOptions& s) {
+    current_activity() = "generating the scenario";
     Result<std::string> text = read_text_file(s.map_path);
     if (!text.is_ok()) return fail_input(text.message());
     Result<Grid> grid = parse_map(text.value());

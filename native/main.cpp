@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <new>
 
 #include "exit_codes.hpp"
 #include "gen_command.hpp"
@@ -23,13 +24,20 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "lnslab: error: %s (see 'lnslab --help')\n", e.what());
+        std::fprintf(stderr, "lnslab: error: %s (see 'lnslab --help')\n", printable(e.what()).c_str());
         return kExitUsage;
     }
-    if (solve_cmd.parsed()) return run_solve(solve);
-    if (gen_cmd.parsed()) {
-        if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
-        return run_gen_scenario(gen_scenario);
+    // The core reports its errors as values; an allocation that fails (a huge instance, a
+    // `ulimit -v`) is the one exception that can reach here.
+    try {
+        if (solve_cmd.parsed()) return run_solve(solve);
+        if (gen_cmd.parsed()) {
+            if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
+            return run_gen_scenario(gen_scenario);
+        }
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "lnslab: error: out of memory while %s\n", current_activity());
+        return kExitNoSolution;
     }
     return kExitUsage;
 }

@@ -114,12 +114,15 @@ Result<SessionConfig> solve_config(const SolveOptions& o) {
 int run_solve(const SolveOptions& o) {
     Result<SessionConfig> config = solve_config(o);
     if (!config.is_ok()) return fail_usage(config.message());
+    current_activity() = "reading the map";
     Result<std::string> map_text = read_text_file(o.map_path);
     if (!map_text.is_ok()) return fail_input(map_text.message());
+    current_activity() = "reading the scenario";
     Result<std::string> scen_text = read_text_file(o.scenario_path);
     if (!scen_text.is_ok()) return fail_input(scen_text.message());
     SteadyClock clock;
     Session session(clock);
+    current_activity() = "loading the instance";
     if (Status s = session.load(map_text.value(), scen_text.value(), o.agents); !s.is_ok()) return fail_input(s.message());
     if (Status s = session.configure(config.value()); !s.is_ok()) return fail_usage(s.message());
     IterationLog log;
@@ -129,6 +132,7 @@ int run_solve(const SolveOptions& o) {
     const Instance& instance = *session.instance();
 
     Status started = Status::ok();
+    current_activity() = "finding the initial solution";
     if (o.init_paths.empty()) {
         started = session.start();
     } else {
@@ -145,6 +149,7 @@ int run_solve(const SolveOptions& o) {
     }
     report.initial_sum_of_costs = sum_of_costs(*session.initial_solution());
     const Lns& lns = *session.search();
+    current_activity() = "searching (LNS)";
     ProgressLine progress;
     while (!lns.finished()) {
         session.step(std::numeric_limits<double>::infinity(), 1);
@@ -155,7 +160,8 @@ int run_solve(const SolveOptions& o) {
     if (Status s = log.close(); !s.is_ok()) return fail_input(s.message());
 
     const Solution& solution = *session.solution();
-    report.lns = lns.iterations() > 0 ? &lns : nullptr;
+    current_activity() = "checking and writing the results";
+    report.lns = &lns;
     report.solution = &solution;
     Violation violation;
     if (o.validate) {

@@ -101,52 +101,53 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
     init["collision_curve"] = collisions;
     if (!solved) init["error"] = r.initial_status.message();
     j["initial"] = init;
-    if (r.lns != nullptr) {
-        const Lns& lns = *r.lns;
-        json settings;
-        settings["strategy"] = c.lns.strategy;
-        settings["neighborhood_size"] = c.lns.neighborhood_size;
-        settings["replan"] = c.lns.replanner;
-        settings["accept"] = std::string(acceptance_name(c.lns.acceptance));
-        settings["clock"] = std::string(budget_clock_name(c.lns.budget_clock));
-        settings["time_limit_s"] = std::isfinite(c.lns.time_limit) ? json(c.lns.time_limit) : json(nullptr);
-        settings["max_iterations"] = c.lns.max_iterations >= 0 ? json(c.lns.max_iterations) : json(nullptr);
-        settings["options"] = part_options(c);
-        settings["stop_reason"] = std::string(stop_reason_name(lns.stop_reason()));
-        j["lns"] = settings;
-    }
+    // Every key below is always written: null or zero when there is no search (the initial
+    // solver failed); the LNS keys describe the search also when it ran no iteration.
+    const Lns* lns = r.lns;
+    json settings;
+    settings["strategy"] = c.lns.strategy;
+    settings["neighborhood_size"] = c.lns.neighborhood_size;
+    settings["replan"] = c.lns.replanner;
+    settings["accept"] = std::string(acceptance_name(c.lns.acceptance));
+    settings["clock"] = std::string(budget_clock_name(c.lns.budget_clock));
+    settings["time_limit_s"] = std::isfinite(c.lns.time_limit) ? json(c.lns.time_limit) : json(nullptr);
+    settings["max_iterations"] = c.lns.max_iterations >= 0 ? json(c.lns.max_iterations) : json(nullptr);
+    settings["options"] = part_options(c);
+    settings["stop_reason"] = lns != nullptr ? json(std::string(stop_reason_name(lns->stop_reason()))) : json(nullptr);
+    j["lns"] = settings;
     if (r.solution != nullptr) {
         const std::int64_t soc = sum_of_costs(*r.solution);
         j["final"] = {{"sum_of_costs", soc}, {"delay", soc - r.instance.sum_of_distances()}};
+    } else {
+        j["final"] = nullptr;
     }
-    if (r.lns != nullptr) {
-        const Lns& lns = *r.lns;
-        j["iterations"] = lns.iterations();
-        j["accepted_iterations"] = lns.accepted_iterations();
-        j["failed_selections"] = lns.failed_selections();
-        j["iterations_per_second"] = lns.iterations_per_second();
-        j["auc"] = lns.area_under_curve();
-        j["auc_1e4"] = lns.area_under_curve() / 1e4;
-        j["core_time_s"] = lns.core_time();
-        j["wall_time_s"] = lns.wall_time();
-        json curve = json::array();
-        for (const CurvePoint& p : lns.curve()) {
+    j["iterations"] = lns != nullptr ? lns->iterations() : 0;
+    j["accepted_iterations"] = lns != nullptr ? lns->accepted_iterations() : 0;
+    j["failed_selections"] = lns != nullptr ? lns->failed_selections() : 0;
+    j["iterations_per_second"] = lns != nullptr ? lns->iterations_per_second() : 0.0;
+    j["auc"] = lns != nullptr ? lns->area_under_curve() : 0.0;
+    j["auc_1e4"] = lns != nullptr ? lns->area_under_curve() / 1e4 : 0.0;
+    j["core_time_s"] = lns != nullptr ? lns->core_time() : 0.0;
+    j["wall_time_s"] = lns != nullptr ? lns->wall_time() : 0.0;
+    json curve = json::array();
+    if (lns != nullptr) {
+        for (const CurvePoint& p : lns->curve()) {
             curve.push_back({{"core_time_s", p.core_time}, {"wall_time_s", p.wall_time}, {"iteration", p.iteration},
                              {"delay", p.delay}});
         }
-        j["curve"] = curve;
-        const ArmReport arms = lns.arms();
-        if (!arms.names.empty()) {
-            json list = json::array();
-            for (std::size_t a = 0; a < arms.names.size(); ++a) {
-                list.push_back({{"name", arms.names[a]}, {"choices", arms.choices[a]}});
-            }
-            j["arms"] = list;
+    }
+    j["curve"] = curve;
+    json arms = json::array();
+    if (lns != nullptr) {
+        const ArmReport report = lns->arms();
+        for (std::size_t a = 0; a < report.names.size(); ++a) {
+            arms.push_back({{"name", report.names[a]}, {"choices", report.choices[a]}});
         }
     }
+    j["arms"] = arms;
     j["valid"] = r.violation != nullptr ? json(r.violation->ok()) : json(nullptr);
     if (r.violation != nullptr && !r.violation->ok()) j["validation_error"] = r.violation->message;
-    if (r.solution != nullptr) j["solution_hash"] = solution_hash_hex(*r.solution);
+    j["solution_hash"] = r.solution != nullptr ? json(solution_hash_hex(*r.solution)) : json(nullptr);
     return j;
 }
 

@@ -45,4 +45,6 @@ target_include_directories(lnslab_tests PRIVATE ${CMAKE_SOURCE_DIR}/native ${CMA
 target_compile_definitions(lnslab_tests PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}")
 gtest_discover_tests(lnslab_tests DISCOVERY_TIMEOUT 60)
 
-add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR}/maps)
+# The third argument says whether the binary has sanitizers (which cannot run under `ulimit -v`).
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR}/maps
+         $<IF:$<BOOL:${LNSLAB_SANITIZE}>,sanitized,plain>)

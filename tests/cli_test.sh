@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end checks of the `lnslab` command line: outputs, files written, error lines, exit codes.
-#   tests/cli_test.sh <lnslab binary> <project maps folder>
+#   tests/cli_test.sh <lnslab binary> <project maps folder> [sanitized|plain]
 set -uo pipefail
 lnslab="$1"
 maps="$2"
+build_kind="${3:-plain}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -75,7 +76,7 @@ expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 150 --init-p
 grep -q '"solver": "file"' "$work/from.json" || { echo "FAIL: --init-paths not reported"; failures=$((failures + 1)); }
 expect 2 "not a valid solution: solution has 150 paths for 149 agents" -- \
   "$lnslab" solve --map "$map" --scen "$scen" --agents 149 --init-paths "$work/init.txt"
-expect 2 "paths line 1: expected 'Agent 0:'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --init-paths "$scen"
+expect 2 "paths line 1, column 1: expected 'Agent 0:'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --init-paths "$scen"
 
 # Usage errors and bad files: one line on stderr, exit code 2.
 expect 2 "--agents is required" -- "$lnslab" solve --map "$map" --scen "$scen"
@@ -94,6 +95,82 @@ expect 2 "cannot write" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 
 expect 2 "cannot write" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --time-limit 0 --out "$work/no/such/dir/r.json"
 expect 2 "A subcommand is required" -- "$lnslab"
 expect 0 "" -- "$lnslab" --help
+
+# Bad settings: non-finite and out-of-range numbers are refused, each message names its option.
+expect 2 "--adaptive-reaction must be a number in [0, 1], got 'nan'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --strategy adaptive --adaptive-reaction nan
+expect 2 "--adaptive-decay must be a number in [0, 1], got 'nan'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --strategy adaptive --adaptive-decay nan
+expect 2 "--adaptive-reaction must be a number in [0, 1], got '2'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --adaptive-reaction 2
+expect 2 "--init-time-limit must be a number in (0, 1000000000], got 'inf'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --init-time-limit inf
+expect 2 "--init-time-limit must be a number in (0, 1000000000], got '1e308'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --init-time-limit 1e308
+expect 2 "--time-limit must be a number in [0, 1000000000] or none, got 'inf'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --time-limit inf
+expect 2 "--seed must be a whole number in [0, 9007199254740992], got '-1'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --seed -1
+expect 2 "--max-iterations must be a whole number in [0, 9007199254740992] or none, got '9223372036854775808'" -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 5 --max-iterations 9223372036854775808
+
+# Read errors are reported as such, not as malformed files.
+expect 2 "cannot read '/proc/self/mem': Input/output error" -- "$lnslab" solve --map /proc/self/mem --scen "$scen" --agents 5
+
+# A UTF-8 byte order mark (as editors write) is accepted in maps, scenarios and paths files.
+printf '\xef\xbb\xbf' | cat - "$map" >"$work/bom.map"
+printf '\xef\xbb\xbf' | cat - "$scen" >"$work/bom.scen"
+"$lnslab" solve --map "$map" --scen "$scen" --agents 10 --time-limit 0 --paths "$work/ten.txt" >/dev/null
+printf '\xef\xbb\xbf' | cat - "$work/ten.txt" >"$work/bom.txt"
+expect 0 "" -- "$lnslab" solve --map "$work/bom.map" --scen "$work/bom.scen" --agents 10 --init-paths "$work/bom.txt" --max-iterations 5
+
+# Messages that quote input escape control bytes (a scenario cell "\x1b[2J" must not clear the
+# terminal), also in file names given on the command line.
+sed '2s/^\([^\t]*\t[^\t]*\t[^\t]*\t[^\t]*\t\)[^\t]*/\1\x1b[2J/' "$scen" >"$work/esc.scen"
+expect 2 "scenario line 2: start x is not an integer: '\\x1b[2J'" -- "$lnslab" solve --map "$map" --scen "$work/esc.scen" --agents 5
+grep -q $'\x1b' "$work/err" && { echo "FAIL: an escape byte reached stderr"; failures=$((failures + 1)); }
+expect 2 "cannot read '$work/\\x1b[2J.map'" -- "$lnslab" solve --map "$work/"$'\x1b[2J'.map --scen "$scen" --agents 5
+grep -q $'\x1b' "$work/err" && { echo "FAIL: an escape byte from a file name reached stderr"; failures=$((failures + 1)); }
+
+# The paths parser is strict: junk around coordinates or a missing '->' is refused with its column.
+printf 'Agent 0: hello (0,1) world (0,2)\n' >"$work/junk.txt"
+expect 2 "paths line 1, column 10: expected '(' to start a coordinate, found 'hello (0,1) world (0,2)'" -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 1 --init-paths "$work/junk.txt"
+printf 'Agent 0: (0,1) (0,2)\n' >"$work/noarrow.txt"
+expect 2 "paths line 1, column 16: expected '->' or the end of the line, found '(0,2)'" -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 1 --init-paths "$work/noarrow.txt"
+
+# --out always has the documented keys, also when the LNS runs no iteration (time limit 0,
+# iteration limit 0, an optimal initial solution): zeros and the initial point of the curve.
+printf 'type octile\nheight 1\nwidth 3\nmap\n...\n' >"$work/line.map"
+printf 'version 1\n0\tline.map\t3\t1\t0\t0\t2\t0\t2\n' >"$work/line.scen"
+for case in "time0:$map:$scen:50:--time-limit 0" "iter0:$map:$scen:50:--max-iterations 0" "optimal:$work/line.map:$work/line.scen:1:"; do
+  IFS=: read -r name m s k extra <<<"$case"
+  # shellcheck disable=SC2086
+  expect 0 "" -- "$lnslab" solve --map "$m" --scen "$s" --agents "$k" $extra --out "$work/$name.json"
+  node -e '
+const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+const keys = ["map", "scen", "agents", "seed", "sum_of_distances", "initial", "lns", "final", "iterations",
+  "accepted_iterations", "failed_selections", "iterations_per_second", "auc", "auc_1e4", "core_time_s",
+  "wall_time_s", "curve", "arms", "valid", "solution_hash"];
+for (const k of keys) if (!(k in j)) throw new Error(`${process.argv[2]}: no key ${k}`);
+if (j.iterations !== 0 || j.auc !== 0 || j.curve.length !== 1 || j.curve[0].delay !== j.initial.delay)
+  throw new Error(`${process.argv[2]}: expected no iteration and the initial point only`);
+if (typeof j.lns.stop_reason !== "string") throw new Error(`${process.argv[2]}: no stop reason`);
+' "$work/$name.json" "$name" || failures=$((failures + 1))
+done
+grep -q '"stop_reason": "optimal"' "$work/optimal.json" || { echo "FAIL: optimal stop reason"; failures=$((failures + 1)); }
+
+# --clock wall: the AUC runs over wall time up to the time limit, so it is at least the final
+# delay times the limit (the delay never falls below it).
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 150 --time-limit 0.3 --clock wall --out "$work/wall.json"
+node -e '
+const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+if (j.lns.stop_reason !== "time limit") throw new Error("wall run not stopped by its time limit");
+if (!(j.auc >= j.final.delay * 0.3 - 1e-9)) throw new Error(`AUC ${j.auc} cut before the wall limit (final delay ${j.final.delay})`);
+' "$work/wall.json" || failures=$((failures + 1))
+
+# Out of memory ends with a clear message and exit code 1, not an abort (not under sanitizers,
+# which reserve more address space than the limit allows).
+if [ "$build_kind" != sanitized ]; then
+  "$lnslab" gen map --type empty --width 4096 --height 4096 --out "$work/big.map" >/dev/null
+  "$lnslab" gen scen --map "$work/big.map" --agents 100 --seed 1 --out "$work/big.scen" >/dev/null
+  expect 1 "lnslab: error: out of memory while loading the instance" -- \
+    bash -c 'ulimit -v 600000 && exec "$@"' _ "$lnslab" solve --map "$work/big.map" --scen "$work/big.scen" --agents 100
+fi
 
 # Generators write files the solver accepts.
 expect 0 "" -- "$lnslab" gen map --type warehouse --shelf-rows 3 --shelf-columns 3 --out "$work/w.map"

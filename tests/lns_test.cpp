@@ -5,6 +5,7 @@
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lnslab/check/validator.hpp"
 #include "lns_fixture.hpp"
+#include "test_support.hpp"
 #include "steady_clock.hpp"
 
 namespace lnslab {
@@ -129,6 +130,23 @@ TEST(Lns, TimeLimitIsRoughlyKept) {
     EXPECT_GE(lns->core_time(), 0.3);
     EXPECT_LE(lns->core_time(), 0.3 * 1.05 + longest);
     EXPECT_NEAR(lns->area_under_curve(), area_under_curve(lns->curve(), 0.3), 1e-9);
+}
+
+TEST(Lns, WallClockBudgetIntegratesOverWallTimeUpToTheLimit) {
+    // Every clock read advances 1 ms, so wall time runs ahead of core time (which counts only
+    // selection and replanning): the AUC of a wall-budgeted run covers the whole wall limit.
+    const testing::SolvedInstance fixture = testing::solved_random_instance(24, 10.0, 150, 8);
+    testing::SteppingClock clock;
+    LnsOptions options;
+    options.time_limit = 0.2;
+    options.budget_clock = BudgetClock::kWall;
+    auto lns = make_lns(fixture, options, clock);
+    while (lns->iterate()) {
+    }
+    ASSERT_EQ(lns->stop_reason(), StopReason::kTimeLimit);
+    EXPECT_LT(lns->core_time(), 0.2);
+    EXPECT_DOUBLE_EQ(lns->area_under_curve(), area_under_curve(lns->curve(), 0.2, CurveTime::kWall));
+    EXPECT_GE(lns->area_under_curve(), static_cast<double>(lns->delay()) * 0.2);
 }
 
 TEST(Lns, StopsAtOnceWhenTheSolutionIsOptimal) {

@@ -51,6 +51,15 @@ TEST(MapFormat, HeaderInAnyOrderAndCrlfAndTrailingBlankLines) {
         EXPECT_EQ(r.value().width(), 4);
     }
     EXPECT_TRUE(parse_map("type octile\nheight 1\nwidth 2\nmap\n..").is_ok());  // no final newline
+    // A UTF-8 byte order mark, as some editors write, is skipped.
+    EXPECT_TRUE(parse_map("\xEF\xBB\xBFtype octile\nheight 1\nwidth 2\nmap\n..\n").is_ok());
+}
+
+TEST(MapFormat, MessagesEscapeControlBytes) {
+    EXPECT_EQ(parse_error("type octile\nheight \x1b[2J\nwidth 2\nmap\n..\n"),
+              "map line 2: height is not a number: '\\x1b[2J'");
+    EXPECT_EQ(parse_error("\x1b]0;title\x07\nmap\n"),
+              "map line 1: unexpected '\\x1b]0;title\\x07' in the header (expected type, height, width or map)");
 }
 
 TEST(MapFormat, HeaderErrorsNameTheLine) {

@@ -13,6 +13,8 @@ TEST(Metrics, AreaUnderAPiecewiseConstantCurve) {
     EXPECT_DOUBLE_EQ(area_under_curve(curve, 2.0), 100 * 2);            // later points ignored
     EXPECT_DOUBLE_EQ(area_under_curve(std::span<const CurvePoint>(curve, 1), 3.0), 300.0);
     EXPECT_DOUBLE_EQ(area_under_curve({}, 3.0), 0.0);
+    // Over wall time the pieces are [0, 2.1), [2.1, 5.2), [5.2, T].
+    EXPECT_DOUBLE_EQ(area_under_curve(curve, 10.0, CurveTime::kWall), 100 * 2.1 + 60 * 3.1 + 10 * 4.8);
 }
 
 }  // namespace

@@ -45,6 +45,8 @@ TEST(ScenarioFormat, VersionLineIsOptionalAndCrlfIsFine) {
     Result<std::vector<ScenarioEntry>> parsed = parse_scenario("0 m.map 4 3 0 0 2 0 2\r\n\r\n");
     ASSERT_TRUE(parsed.is_ok()) << parsed.message();
     EXPECT_EQ(parsed.value().size(), 1u);
+    // So is a UTF-8 byte order mark before the version line.
+    EXPECT_EQ(parse_scenario("\xEF\xBB\xBFversion 1\n0 m.map 4 3 0 0 2 0 2\n").value().size(), 1u);
 }
 
 TEST(ScenarioFormat, SyntaxErrorsNameTheLine) {
@@ -55,6 +57,8 @@ TEST(ScenarioFormat, SyntaxErrorsNameTheLine) {
               "scenario line 2: start x is not an integer: 'a'");
     EXPECT_EQ(parse_scenario(scen({"0 m.map 4 3 0 0 2 0 two"})).message(),
               "scenario line 2: optimal length is not a number: 'two'");
+    EXPECT_EQ(parse_scenario(scen({"0 m.map 4 3 \x1b[2J 0 2 0 2"})).message(),
+              "scenario line 2: start x is not an integer: '\\x1b[2J'");
 }
 
 TEST(ScenarioFormat, ChecksAgainstTheMap) {

@@ -3,6 +3,7 @@
 #include "init/lacam2.hpp"
 #include "init/lns2.hpp"
 #include "init/prioritized_planning.hpp"
+#include "io/text_lines.hpp"
 
 namespace lnslab {
 namespace {
@@ -48,7 +49,7 @@ const InitialSolverEntry* find_initial_solver(std::string_view name) {
 Status solve_initial(std::string_view name, const Instance& instance, Rng& rng, const Deadline& deadline,
                      Solution& solution, InitialSolveStats& stats, const OptionValues& values) {
     const InitialSolverEntry* entry = find_initial_solver(name);
-    if (entry == nullptr) return Status::error("unknown initial solver '" + std::string(name) + "'");
+    if (entry == nullptr) return Status::error("unknown initial solver '" + text::printable_excerpt(name) + "'");
     const OptionReader reader(entry->options, values);
     return entry->solve(InitialSolverContext{instance, rng, deadline, reader}, solution, stats);
 }

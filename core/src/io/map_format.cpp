@@ -17,10 +17,10 @@ Status parse_side(const text::Line& line, std::string_view key, std::string_view
     const std::string name(key);
     if (!text::parse_int(value, out)) {
         if (!value.empty() && value.find_first_not_of("+0123456789") == std::string_view::npos) {
-            return line_error(line.number, name + " " + text::excerpt(value) + " exceeds the limit of " +
+            return line_error(line.number, name + " " + text::printable_excerpt(value) + " exceeds the limit of " +
                                                std::to_string(kMaxMapSide));
         }
-        return line_error(line.number, name + " is not a number: '" + text::excerpt(value) + "'");
+        return line_error(line.number, name + " is not a number: '" + text::printable_excerpt(value) + "'");
     }
     if (out <= 0) return line_error(line.number, name + " must be positive, got " + std::to_string(out));
     if (out > kMaxMapSide) {
@@ -63,7 +63,7 @@ Result<Grid> parse_map(std::string_view text) {
         }
         int* seen = key == "type" ? &type_line : key == "height" ? &height_line : key == "width" ? &width_line : nullptr;
         if (seen == nullptr) {
-            return line_error(line.number, "unexpected '" + text::excerpt(line.content) +
+            return line_error(line.number, "unexpected '" + text::printable_excerpt(line.content) +
                                                "' in the header (expected type, height, width or map)");
         }
         if (*seen != 0) {

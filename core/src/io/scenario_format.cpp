@@ -53,11 +53,11 @@ Result<std::vector<ScenarioEntry>> parse_scenario(std::string_view text) {
         for (int k = 0; k < 8; ++k) {
             if (ints[k] != nullptr && !text::parse_int(fields[static_cast<std::size_t>(k)], *ints[k])) {
                 return line_error(line.number, std::string(kNames[k]) + " is not an integer: '" +
-                                                   text::excerpt(fields[static_cast<std::size_t>(k)]) + "'");
+                                                   text::printable_excerpt(fields[static_cast<std::size_t>(k)]) + "'");
             }
         }
         if (!text::parse_real(fields[8], e.optimal_length)) {
-            return line_error(line.number, "optimal length is not a number: '" + text::excerpt(fields[8]) + "'");
+            return line_error(line.number, "optimal length is not a number: '" + text::printable_excerpt(fields[8]) + "'");
         }
         entries.push_back(std::move(e));
     }

@@ -9,7 +9,8 @@ namespace lnslab::text {
 std::vector<Line> split_lines(std::string_view text) {
     std::vector<Line> lines;
     int number = 1;
-    std::size_t begin = 0;
+    constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+    std::size_t begin = text.substr(0, kByteOrderMark.size()) == kByteOrderMark ? kByteOrderMark.size() : 0;
     while (begin < text.size()) {
         std::size_t end = text.find('\n', begin);
         if (end == std::string_view::npos) end = text.size();
@@ -56,15 +57,12 @@ bool parse_real(std::string_view token, double& out) {
     return end == buffer + token.size() && std::isfinite(out);
 }
 
-std::string excerpt(std::string_view token) {
-    if (token.size() <= 40) return std::string(token);
-    return std::string(token.substr(0, 37)) + "...";
-}
-
 std::string printable_excerpt(std::string_view token) {
     static constexpr char kHex[] = "0123456789abcdef";
+    const bool shortened = token.size() > 40;
+    if (shortened) token = token.substr(0, 37);
     std::string out;
-    for (const char c : excerpt(token)) {
+    for (const char c : token) {
         const auto byte = static_cast<unsigned char>(c);
         if (byte >= 0x20 && byte < 0x7f) {
             out += c;
@@ -74,6 +72,7 @@ std::string printable_excerpt(std::string_view token) {
             out += kHex[byte & 15];
         }
     }
+    if (shortened) out += "...";
     return out;
 }
 

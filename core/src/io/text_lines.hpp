@@ -15,6 +15,7 @@ struct Line {
 };
 
 /// Splits `text` into lines. A final line without '\n' counts; an empty trailing piece does not.
+/// A UTF-8 byte order mark at the start (as some editors write) is skipped.
 std::vector<Line> split_lines(std::string_view text);
 
 /// True when the line holds only spaces and tabs.
@@ -29,11 +30,9 @@ bool parse_int(std::string_view token, int& out);
 /// Parses a whole token as a finite real number; false on junk.
 bool parse_real(std::string_view token, double& out);
 
-/// `token` shortened to at most 40 characters for error messages.
-std::string excerpt(std::string_view token);
-
-/// excerpt() with every byte that is not printable ASCII written as \xNN, so a message that
-/// quotes input cannot send control codes to a terminal.
+/// `token` for an error message: shortened to at most 40 characters, and every byte that is not
+/// printable ASCII written as \xNN, so a message that quotes input cannot send control codes to
+/// a terminal. Every message that quotes input goes through this.
 std::string printable_excerpt(std::string_view token);
 
 }  // namespace lnslab::text

@@ -5,6 +5,7 @@
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lnslab/replan/replanner_registry.hpp"
 #include "base/name_table.hpp"
+#include "io/text_lines.hpp"
 
 namespace lnslab {
 
@@ -39,9 +40,9 @@ std::optional<BudgetClock> parse_budget_clock(std::string_view name) { return ki
 std::vector<std::string_view> budget_clock_names() { return names_in<BudgetClock>(kBudgetClocks); }
 
 Status check_lns_options(const LnsOptions& options) {
-    if (find_strategy(options.strategy) == nullptr) return Status::error("unknown strategy '" + options.strategy + "'");
+    if (find_strategy(options.strategy) == nullptr) return Status::error("unknown strategy '" + text::printable_excerpt(options.strategy) + "'");
     if (find_replanner(options.replanner) == nullptr) {
-        return Status::error("unknown replan solver '" + options.replanner + "'");
+        return Status::error("unknown replan solver '" + text::printable_excerpt(options.replanner) + "'");
     }
     if (options.neighborhood_size < 1) {
         return Status::error("neighborhood size must be at least 1, got " + std::to_string(options.neighborhood_size));
@@ -190,10 +191,10 @@ void Lns::restore_paths(std::span<const int> agents, const Solution& source) {
 }
 
 double Lns::area_under_curve() const {
-    const bool limited_by_core_time =
-        options_.budget_clock == BudgetClock::kCore && stop_reason() == StopReason::kTimeLimit;
-    const double horizon = limited_by_core_time ? options_.time_limit : core_time_;
-    return lnslab::area_under_curve(curve_, horizon);
+    const bool wall = options_.budget_clock == BudgetClock::kWall;
+    const double spent = wall ? last_.wall_time : core_time_;
+    const double horizon = stop_reason() == StopReason::kTimeLimit ? options_.time_limit : spent;
+    return lnslab::area_under_curve(curve_, horizon, wall ? CurveTime::kWall : CurveTime::kCore);
 }
 
 }  // namespace lnslab

@@ -4,6 +4,7 @@
 
 #include "lnslab/io/paths_format.hpp"
 #include "lnslab/check/validator.hpp"
+#include "io/text_lines.hpp"
 
 namespace lnslab {
 namespace {
@@ -90,7 +91,7 @@ Result<StepReport> Session::step(double budget_seconds, std::int64_t max_iterati
 
 Status check_session_config(const SessionConfig& config) {
     if (find_initial_solver(config.initial_solver) == nullptr) {
-        return Status::error("unknown initial solver '" + config.initial_solver + "'");
+        return Status::error("unknown initial solver '" + text::printable_excerpt(config.initial_solver) + "'");
     }
     if (!(config.initial_time_limit > 0.0)) return Status::error("initial time limit must be positive");
     return check_lns_options(config.lns);

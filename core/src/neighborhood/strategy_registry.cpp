@@ -13,6 +13,7 @@
 #include "neighborhood/random_walk_prob.hpp"
 #include "neighborhood/tackle.hpp"
 #include "neighborhood/uni_bandit.hpp"
+#include "io/text_lines.hpp"
 
 namespace lnslab {
 namespace {
@@ -66,7 +67,7 @@ const StrategyEntry* find_strategy(std::string_view name) {
 Result<std::unique_ptr<NeighborhoodStrategy>> make_strategy(std::string_view name, const Instance& instance,
                                                             const OptionValues& values) {
     const StrategyEntry* entry = find_strategy(name);
-    if (entry == nullptr) return Status::error("unknown strategy '" + std::string(name) + "'");
+    if (entry == nullptr) return Status::error("unknown strategy '" + text::printable_excerpt(name) + "'");
     const OptionReader reader(entry->options, values);
     return entry->make(StrategyContext{instance, reader});
 }

@@ -2,6 +2,7 @@
 
 #include "replan/pbs_replanner.hpp"
 #include "replan/prioritized_replanner.hpp"
+#include "io/text_lines.hpp"
 
 namespace lnslab {
 namespace {
@@ -35,7 +36,7 @@ const ReplannerEntry* find_replanner(std::string_view name) {
 Result<std::unique_ptr<Replanner>> make_replanner(std::string_view name, const Instance& instance, Rng& rng,
                                                   const OptionValues& values) {
     const ReplannerEntry* entry = find_replanner(name);
-    if (entry == nullptr) return Status::error("unknown replan solver '" + std::string(name) + "'");
+    if (entry == nullptr) return Status::error("unknown replan solver '" + text::printable_excerpt(name) + "'");
     const OptionReader reader(entry->options, values);
     return entry->make(ReplannerContext{instance, rng, reader});
 }

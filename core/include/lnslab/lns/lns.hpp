@@ -135,8 +135,9 @@ public:
     double wall_time() const { return clock_.now_seconds() - wall_start_; }
     /// Delay-versus-time points: the initial solution at time 0, then every improvement.
     const std::vector<CurvePoint>& curve() const { return curve_; }
-    /// Area under the delay curve over core time, up to the time limit when the core-time limit
-    /// ended the run and up to the core time spent otherwise.
+    /// Area under the delay curve over the budget clock's time (core or wall), up to the time
+    /// limit when the time limit ended the run, and up to the time spent by the last iteration
+    /// otherwise.
     double area_under_curve() const;
 
     /// The options in force.

@@ -1,7 +1,7 @@
 #pragma once
 /// @file metrics.hpp
 /// The paper's evaluation criteria: the delay-versus-time curve of an anytime run and the area
-/// under it (AUC), integrated over core time.
+/// under it (AUC), integrated over core time (or wall time, for runs budgeted in wall time).
 
 #include <cstdint>
 #include <span>
@@ -16,9 +16,12 @@ struct CurvePoint {
     std::int64_t delay = 0;
 };
 
-/// Integral of the piecewise-constant delay over core time [0, horizon]: each point's delay holds
-/// until the next point; points at or after `horizon` are ignored. The first point should be the
-/// initial solution at time 0.
-double area_under_curve(std::span<const CurvePoint> curve, double horizon);
+/// Which of a curve point's times an integral runs over.
+enum class CurveTime { kCore, kWall };
+
+/// Integral of the piecewise-constant delay over core (or wall) time [0, horizon]: each point's
+/// delay holds until the next point; points at or after `horizon` are ignored. The first point
+/// should be the initial solution at time 0.
+double area_under_curve(std::span<const CurvePoint> curve, double horizon, CurveTime time = CurveTime::kCore);
 
 }  // namespace lnslab
