@@ -1,9 +1,10 @@
-# lnslab front door. `make demo` and `make test` install missing Debian packages first.
+# lnslab front door. Every target installs the Debian packages it needs first (the wasm, web and
+# test targets also Emscripten, Node.js and Chromium).
 SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 export NODE_PATH := /usr/share/nodejs
 
-.PHONY: all deps deps-native build build-wasm demo bench test test-native test-sanitize test-wasm web serve test-web bench-wasm bench-fps npm clean
+.PHONY: all deps deps-native build build-wasm demo bench test test-native test-sanitize test-wasm web serve test-web bench-wasm bench-fps npm scale-check clean
 
 all: build
 
@@ -17,7 +18,7 @@ build: deps-native
 	cmake --preset native >/dev/null
 	cmake --build --preset native -j $(JOBS)
 
-build-wasm:
+build-wasm: deps
 	cmake --preset wasm >/dev/null
 	cmake --build --preset wasm -j $(JOBS)
 
@@ -41,7 +42,7 @@ test: deps test-native test-sanitize test-wasm test-web
 test-native: build
 	ctest --preset native -j $(JOBS)
 
-test-sanitize:
+test-sanitize: deps-native
 	cmake --preset native-debug >/dev/null
 	cmake --build --preset native-debug -j $(JOBS)
 	ctest --preset native-debug -j $(JOBS)
@@ -60,7 +61,7 @@ serve: web
 
 # The page's npm packages (playwright-core for the browser tests), exactly as locked.
 npm: node_modules/.package-lock.json
-node_modules/.package-lock.json: package.json package-lock.json
+node_modules/.package-lock.json: package.json package-lock.json | deps
 	npm ci --no-audit --no-fund
 
 # Node (wasm module against the native CLI) and headless Chromium (the page) tests.
@@ -74,6 +75,11 @@ bench-wasm: build web
 # The page's frame rate while solving and animating den520d with 700 agents (headless Chromium).
 bench-fps: web npm
 	node web/tests/frame_rate.mjs build/web
+
+# Peak memory and time to the first LNS iteration on large instances, this build against REV
+# (default: the commit before the lazy distance tables); see scripts/scale-check.sh.
+scale-check: build
+	scripts/scale-check.sh $(REV)
 
 clean:
 	rm -rf build
