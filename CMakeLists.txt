@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(LNSLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LNSLAB_FUZZ "Build only the core and the libFuzzer targets (clang), with ASan and UBSan" OFF)
 set(LNSLAB_MAPS "${CMAKE_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Folder with the MovingAI benchmark maps and scenarios (overridden at run time by LNSLAB_MAPS)")
 
@@ -22,6 +23,14 @@ endif()
 if(LNSLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(LNSLAB_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 enable_testing()

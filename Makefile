@@ -4,6 +4,7 @@ SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 export NODE_PATH := /usr/share/nodejs
 
+.PHONY: fuzz test-fuzz deps-fuzz
 .PHONY: all deps deps-native build build-wasm demo bench test test-native test-sanitize test-wasm web serve test-web bench-wasm bench-fps npm scale-check clean
 
 all: build
@@ -36,8 +37,33 @@ bench: build
 	node bench/summarize.mjs build/bench/results.json > build/bench/summary.md
 	cat build/bench/summary.md
 
-# Every test: native Release, native Debug with sanitizers, the WebAssembly build, the page.
-test: deps test-native test-sanitize test-wasm test-web
+# Every test: native Release, native Debug with sanitizers, the fuzz targets briefly, the
+# WebAssembly build, the page.
+test: deps test-native test-sanitize test-fuzz test-wasm test-web
+
+deps-fuzz:
+	@scripts/install-deps.sh fuzz
+
+# Each libFuzzer target (map, scenario, paths parsers; a Session on fuzzed instances with every
+# registered solver choice) for FUZZ_SECONDS (default 300), ASan + UBSan, from the seed corpora in
+# tests/fuzz/corpus; new inputs go to build/fuzz/corpus, crashes to build/fuzz/crash-*.
+FUZZ_SECONDS ?= 300
+fuzz: deps-fuzz
+	cmake --preset fuzz >/dev/null
+	cmake --build --preset fuzz -j $(JOBS)
+	@for t in map scenario paths session; do \
+	  mkdir -p build/fuzz/corpus/$$t; \
+	  echo "fuzz_$$t for $(FUZZ_SECONDS) s"; \
+	  build/fuzz/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -artifact_prefix=build/fuzz/crash-$$t- -print_final_stats=1 \
+	    build/fuzz/corpus/$$t tests/fuzz/corpus/$$t >build/fuzz/$$t.log 2>&1 \
+	    || { tail -40 build/fuzz/$$t.log; exit 1; }; \
+	  grep -E 'stat::number_of_executed_units' build/fuzz/$$t.log; \
+	done
+
+# The same, 20 s per target: regressions surface in CI.
+test-fuzz:
+	$(MAKE) fuzz FUZZ_SECONDS=20
 
 test-native: build
 	ctest --preset native -j $(JOBS)

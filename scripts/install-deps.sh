@@ -2,18 +2,22 @@
 # Installs the Debian packages lnslab needs, only those missing.
 #   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON, GoogleTest, Google Benchmark
 #                                    (the whole native build: `make demo`, `make bench`)
-#   scripts/install-deps.sh all      plus Emscripten, Node.js and Chromium (`make test`)
+#   scripts/install-deps.sh fuzz     plus clang (libFuzzer, `make fuzz`)
+#   scripts/install-deps.sh all      plus clang, Emscripten, Node.js and Chromium (`make test`)
 set -euo pipefail
 
 profile="${1:-all}"
 packages=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
+if [ "$profile" = fuzz ] || [ "$profile" = all ]; then
+  packages+=(clang)
+fi
 if [ "$profile" = all ]; then
   packages+=(emscripten chromium)
   # Node.js runs the wasm tests; keep an existing installation (e.g. from NodeSource).
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
-elif [ "$profile" != native ]; then
-  echo "usage: $0 [native|all]" >&2
+elif [ "$profile" != native ] && [ "$profile" != fuzz ]; then
+  echo "usage: $0 [native|fuzz|all]" >&2
   exit 2
 fi
 
