@@ -7,6 +7,11 @@ if(EMSCRIPTEN)
   return()
 endif()
 
+# Every initial solver x replan solver x strategy x acceptance on random instances, validated.
+add_executable(lnslab_soak soak_test.cpp)
+target_link_libraries(lnslab_soak PRIVATE lnslab_core lnslab_warnings)
+add_test(NAME soak COMMAND lnslab_soak)
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
