@@ -166,10 +166,10 @@ if (!(j.auc >= j.final.delay * 0.3 - 1e-9)) throw new Error(`AUC ${j.auc} cut be
 # Out of memory ends with a clear message and exit code 1, not an abort (not under sanitizers,
 # which reserve more address space than the limit allows).
 if [ "$build_kind" != sanitized ]; then
-  "$lnslab" gen map --type empty --width 4096 --height 4096 --out "$work/big.map" >/dev/null
-  "$lnslab" gen scen --map "$work/big.map" --agents 100 --seed 1 --out "$work/big.scen" >/dev/null
+  "$lnslab" gen map --type empty --width 2048 --height 2048 --out "$work/big.map" >/dev/null
+  printf 'version 1\n0\tbig.map\t2048\t2048\t0\t0\t2047\t2047\t4094\n' >"$work/big.scen"
   expect 1 "lnslab: error: out of memory while loading the instance" -- \
-    bash -c 'ulimit -v 600000 && exec "$@"' _ "$lnslab" solve --map "$work/big.map" --scen "$work/big.scen" --agents 100
+    bash -c 'ulimit -v 150000 && exec "$@"' _ "$lnslab" solve --map "$work/big.map" --scen "$work/big.scen" --agents 1
 fi
 
 # Generators write files the solver accepts.
