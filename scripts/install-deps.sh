@@ -5,6 +5,7 @@
 #                                    `make bench`, `lnslab eval` and `lnslab report`)
 #   scripts/install-deps.sh slurm    Slurm and munge (`lnslab eval --slurm` on this machine, and
 #                                    its test: scripts/slurm-local.sh)
+#   scripts/install-deps.sh fuzz     native plus clang (libFuzzer, `make fuzz`)
 #   scripts/install-deps.sh all      all of the above, Emscripten, Node.js and Chromium (`make test`)
 set -euo pipefail
 
@@ -14,13 +15,15 @@ slurm=(slurm-wlm munge)
 packages=("${native[@]}")
 if [ "$profile" = slurm ]; then
   packages=("${slurm[@]}")
+elif [ "$profile" = fuzz ]; then
+  packages+=(clang)
 elif [ "$profile" = all ]; then
-  packages+=("${slurm[@]}" emscripten chromium)
+  packages+=("${slurm[@]}" clang emscripten chromium)
   # Node.js runs the wasm tests; keep an existing installation (e.g. from NodeSource).
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 elif [ "$profile" != native ]; then
-  echo "usage: $0 [native|slurm|all]" >&2
+  echo "usage: $0 [native|slurm|fuzz|all]" >&2
   exit 2
 fi
 

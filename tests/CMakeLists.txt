@@ -7,6 +7,11 @@ if(EMSCRIPTEN)
   return()
 endif()
 
+# Every initial solver x replan solver x strategy x acceptance on random instances, validated.
+add_executable(lnslab_soak soak_test.cpp)
+target_link_libraries(lnslab_soak PRIVATE lnslab_core lnslab_warnings)
+add_test(NAME soak COMMAND lnslab_soak)
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -45,7 +50,9 @@ target_include_directories(lnslab_tests PRIVATE ${CMAKE_SOURCE_DIR}/native ${CMA
 target_compile_definitions(lnslab_tests PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}")
 gtest_discover_tests(lnslab_tests DISCOVERY_TIMEOUT 60)
 
-add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR}/maps)
+# The third argument says whether the binary has sanitizers (which cannot run under `ulimit -v`).
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR}/maps
+         $<IF:$<BOOL:${LNSLAB_SANITIZE}>,sanitized,plain>)
 
 # lnslab eval and lnslab report: plans and cells, runs of the real binary (kills included), the
 # database, Slurm tasks run by hand, the report on a synthetic database.

@@ -18,7 +18,9 @@ TEST(Parameters, NamesAreUniqueAndEveryDefaultIsAcceptedByItsOwnDeclaration) {
         EXPECT_TRUE(names.insert(p.name).second) << "two settings named " << p.name;
         EXPECT_TRUE(check_option_value(p.spec(), p.default_value).is_ok()) << p.name << " = " << p.default_value;
         EXPECT_FALSE(p.description.empty()) << p.name;
-        if (!p.part.empty()) EXPECT_FALSE(p.used_by.empty()) << p.name;
+        if (!p.part.empty()) {
+            EXPECT_FALSE(p.used_by.empty()) << p.name;
+        }
     }
 }
 

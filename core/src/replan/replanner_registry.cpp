@@ -3,6 +3,7 @@
 #include "base/name_table.hpp"
 #include "replan/pbs_replanner.hpp"
 #include "replan/prioritized_replanner.hpp"
+#include "io/text_lines.hpp"
 
 namespace lnslab {
 namespace {
@@ -32,7 +33,7 @@ const ReplannerEntry* find_replanner(std::string_view name) { return find_named<
 Result<std::unique_ptr<Replanner>> make_replanner(std::string_view name, const Instance& instance, Rng& rng,
                                                   const OptionValues& values) {
     const ReplannerEntry* entry = find_replanner(name);
-    if (entry == nullptr) return Status::error("unknown replan solver '" + std::string(name) + "'");
+    if (entry == nullptr) return Status::error("unknown replan solver '" + text::printable_excerpt(name) + "'");
     const OptionReader reader(entry->options, values);
     return entry->make(ReplannerContext{instance, rng, reader});
 }
