@@ -2,6 +2,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
+#include "file_io.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lnslab/search/path_table.hpp"
 #include "registrations.hpp"
@@ -9,7 +12,20 @@
 namespace lnslab::bench {
 namespace {
 
-void select_neighborhood(benchmark::State& state, const LoadedScene* scene, std::string_view name) {
+// A learned strategy's shipped model for the scene's map (maps/models/<map>-<strategy>.json), or
+// "" when there is none.
+std::string shipped_model(const LoadedScene& scene, std::string_view strategy) {
+    const std::string map = scene.label.substr(0, scene.label.find('/'));
+    const std::filesystem::path path =
+        std::filesystem::path(LNSLAB_PROJECT_MAPS) / "models" / (map + "-" + std::string(strategy) + ".json");
+    Result<std::string> text = native::read_text_file(path.string());
+    return text.is_ok() ? text.value() : std::string();
+}
+
+// Selection from the initial solution. A learned strategy gets its shipped model, and the state
+// counts as changed in every iteration, so its features are recomputed as after an accepted
+// iteration.
+void select_neighborhood(benchmark::State& state, const LoadedScene* scene, std::string_view name, std::string model) {
     if (scene->initial.empty()) {
         state.SkipWithError(scene->error.c_str());
         return;
@@ -21,12 +37,23 @@ void select_neighborhood(benchmark::State& state, const LoadedScene* scene, std:
         table.insert(i, scene->initial[static_cast<std::size_t>(i)]);
         delays.push_back(agent_delay(instance, scene->initial, i));
     }
-    const SearchView view{instance, scene->initial, table, delays, 0};
-    auto strategy = std::move(make_strategy(name, instance)).value();
+    const StrategyEntry& entry = *find_strategy(name);
+    OptionValues values;
+    for (const OptionSpec& spec : entry.options) {
+        if (spec.name == kModelOption) values.set(spec, model);
+    }
+    Result<std::unique_ptr<NeighborhoodStrategy>> made = make_strategy(name, instance, values);
+    if (!made.is_ok()) {
+        state.SkipWithError(made.message().c_str());
+        return;
+    }
+    auto strategy = std::move(made).value();
     Rng rng(1);
     std::vector<int> agents;
     std::int64_t chosen = 0;
+    std::uint64_t version = 0;
     for (auto _ : state) {
+        const SearchView view{instance, scene->initial, table, delays, entry.learned ? ++version : 0};
         benchmark::DoNotOptimize(strategy->select(view, 8, rng, agents));
         chosen += static_cast<std::int64_t>(agents.size());
     }
@@ -38,8 +65,11 @@ void select_neighborhood(benchmark::State& state, const LoadedScene* scene, std:
 void register_selection_benchmarks(const std::vector<LoadedScene>& scenes) {
     for (const LoadedScene& scene : scenes) {
         for (const StrategyEntry& entry : strategy_registry()) {
+            std::string model = entry.learned ? shipped_model(scene, entry.name) : std::string();
+            if (entry.learned && model.empty()) continue;  // no model for this map
             const std::string name = "select/" + scene.label + "/" + std::string(entry.name) + "/8";
-            benchmark::RegisterBenchmark(name.c_str(), select_neighborhood, &scene, entry.name)->Unit(benchmark::kMicrosecond);
+            benchmark::RegisterBenchmark(name.c_str(), select_neighborhood, &scene, entry.name, std::move(model))
+                ->Unit(benchmark::kMicrosecond);
         }
     }
 }

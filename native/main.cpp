@@ -2,10 +2,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 
 #include "exit_codes.hpp"
 #include "gen_command.hpp"
 #include "solve_command.hpp"
+#include "train_command.hpp"
 
 int main(int argc, char** argv) {
     using namespace lnslab::native;
@@ -16,6 +18,9 @@ int main(int argc, char** argv) {
     GenScenarioOptions gen_scenario;
     CLI::App& solve_cmd = add_solve_command(app, solve);
     CLI::App& gen_cmd = add_gen_command(app, gen_map, gen_scenario);
+    TrainSvmOptions train_svm;
+    for (int i = 0; i < argc; ++i) train_svm.command += (i == 0 ? "lnslab" : std::string(" ") + argv[i]);
+    CLI::App& train_cmd = add_train_command(app, train_svm);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -27,6 +32,7 @@ int main(int argc, char** argv) {
         return kExitUsage;
     }
     if (solve_cmd.parsed()) return run_solve(solve);
+    if (train_cmd.parsed()) return run_train_svm(train_svm);
     if (gen_cmd.parsed()) {
         if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
         return run_gen_scenario(gen_scenario);

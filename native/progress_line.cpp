@@ -14,6 +14,12 @@ void ProgressLine::draw(double now, const std::string& text) {
     drawn_ = true;
 }
 
+void ProgressLine::clear() {
+    if (drawn_) std::fprintf(stderr, "\r%78s\r", "");
+    std::fflush(stderr);
+    drawn_ = false;
+}
+
 void ProgressLine::finish() {
     if (drawn_) std::fputs("\n", stderr);
     drawn_ = false;

@@ -17,6 +17,8 @@ public:
     void draw(double now, const std::string& text);
     /// Ends the line (if anything was drawn).
     void finish();
+    /// Erases the line (if anything was drawn), so that other output can follow on it.
+    void clear();
 
 private:
     bool enabled_ = false;

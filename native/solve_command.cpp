@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <span>
 
@@ -94,25 +96,58 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     return cmd;
 }
 
-Result<SessionConfig> solve_config(const SolveOptions& o) {
+namespace {
+
+// Where shipped models are looked for: $LNSLAB_MODELS, else the project's maps/models.
+std::filesystem::path models_folder() {
+    const char* env = std::getenv("LNSLAB_MODELS");
+    return env != nullptr && *env != '\0' ? env : LNSLAB_DEFAULT_MODELS;
+}
+
+}  // namespace
+
+Result<SessionConfig> solve_config(const SolveOptions& o, std::vector<OptionFile>& files) {
     SessionConfig config;
+    files.clear();
     const std::vector<Parameter> parameters = session_parameters();
     bool time_limit_given = false;
     bool max_iterations_given = false;
     for (std::size_t i = 0; i < parameters.size() && i < o.settings.size(); ++i) {
         if (!o.given[i]) continue;
         const std::string_view name = parameters[i].name;
-        if (Status s = set_parameter(config, name, o.settings[i]); !s.is_ok()) return Status::error("--" + s.message());
+        std::string value = o.settings[i];
+        if (parameters[i].type == OptionType::kText) {
+            Result<std::string> text = read_text_file(o.settings[i]);
+            if (!text.is_ok()) return Status::error("--" + std::string(name) + ": " + text.message());
+            value = std::move(text).value();
+            files.push_back({std::string(name), o.settings[i]});
+        }
+        if (Status s = set_parameter(config, name, value); !s.is_ok()) return Status::error("--" + s.message());
         time_limit_given |= name == "time-limit";
         max_iterations_given |= name == "max-iterations";
     }
     // An iteration limit alone means no time limit.
     if (max_iterations_given && !time_limit_given) config.lns.time_limit = std::numeric_limits<double>::infinity();
+    const StrategyEntry* strategy = find_strategy(config.lns.strategy);
+    const bool model_given = std::any_of(files.begin(), files.end(), [](const OptionFile& f) { return f.option == kModelOption; });
+    if (strategy != nullptr && strategy->learned && !model_given) {
+        const std::string map = std::filesystem::path(o.map_path).stem().string();
+        const std::filesystem::path shipped = models_folder() / (map + "-" + std::string(strategy->name) + ".json");
+        if (!std::filesystem::exists(shipped)) {
+            return Status::error("--strategy " + std::string(strategy->name) + " needs a trained model: give --model F (there is no " +
+                                 shipped.string() + "; lnslab train svm makes one)");
+        }
+        Result<std::string> text = read_text_file(shipped.string());
+        if (!text.is_ok()) return text.status();
+        if (Status s = set_parameter(config, kModelOption, text.value()); !s.is_ok()) return s;
+        files.push_back({std::string(kModelOption), shipped.string()});
+    }
     return config;
 }
 
 int run_solve(const SolveOptions& o) {
-    Result<SessionConfig> config = solve_config(o);
+    std::vector<OptionFile> files;
+    Result<SessionConfig> config = solve_config(o, files);
     if (!config.is_ok()) return fail_usage(config.message());
     Result<std::string> map_text = read_text_file(o.map_path);
     if (!map_text.is_ok()) return fail_input(map_text.message());
@@ -121,7 +156,14 @@ int run_solve(const SolveOptions& o) {
     SteadyClock clock;
     Session session(clock);
     if (Status s = session.load(map_text.value(), scen_text.value(), o.agents); !s.is_ok()) return fail_input(s.message());
-    if (Status s = session.configure(config.value()); !s.is_ok()) return fail_usage(s.message());
+    if (Status s = session.configure(config.value()); !s.is_ok()) {
+        // A refused model is a bad input file: name it.
+        for (const OptionFile& f : files) {
+            const std::string prefix = f.option + ": ";
+            if (s.message().rfind(prefix, 0) == 0) return fail_input(f.path + ": " + s.message().substr(prefix.size()));
+        }
+        return fail_usage(s.message());
+    }
     IterationLog log;
     if (!o.log_path.empty()) {
         if (Status s = log.open(o.log_path); !s.is_ok()) return fail_input(s.message());
@@ -137,7 +179,7 @@ int run_solve(const SolveOptions& o) {
         // Options were checked by configure(), so a refusal here is about the file.
         if (Status s = session.start_from_paths_text(text.value()); !s.is_ok()) return fail_input(o.init_paths + ": " + s.message());
     }
-    SolveReport report{o, session.config(), instance, session.initial_stats(), started};
+    SolveReport report{o, session.config(), instance, session.initial_stats(), started, files};
     if (!started.is_ok()) {
         print_summary(report);
         if (Status s = write_result(o, report); !s.is_ok()) return fail_input(s.message());

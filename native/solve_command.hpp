@@ -14,7 +14,8 @@ namespace lnslab::native {
 
 /// Options of `lnslab solve`. Solver settings are not fields here: every setting the core lists
 /// (session_parameters()) becomes a `--name` flag, collected in `settings` and applied to the
-/// core's default configuration.
+/// core's default configuration. A text setting (e.g. --model) names a file whose contents are
+/// the value.
 struct SolveOptions {
     std::string map_path;
     std::string scenario_path;
@@ -33,9 +34,18 @@ struct SolveOptions {
 /// Registers the `solve` subcommand on `app`, filling `options` when parsed.
 CLI::App& add_solve_command(CLI::App& app, SolveOptions& options);
 
+/// The file a text setting's value was read from.
+struct OptionFile {
+    std::string option;  ///< setting name, e.g. "model"
+    std::string path;
+};
+
 /// The configuration `options` ask for: the core's defaults with the given settings applied (an
-/// iteration limit alone lifts the time limit). Fails naming the first bad setting.
-Result<SessionConfig> solve_config(const SolveOptions& options);
+/// iteration limit alone lifts the time limit), text settings read from the files they name
+/// (listed in `files`). A learned strategy without --model gets its shipped model for the map,
+/// <models folder>/<map name>-<strategy>.json, where the folder is $LNSLAB_MODELS or the
+/// project's maps/models. Fails naming the first bad setting or unreadable file.
+Result<SessionConfig> solve_config(const SolveOptions& options, std::vector<OptionFile>& files);
 
 /// Runs `lnslab solve`; returns the process exit code.
 int run_solve(const SolveOptions& options);

@@ -12,17 +12,22 @@ namespace {
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-// The options of the chosen strategy and replan solver, with the values in force.
-nlohmann::ordered_json part_options(const SessionConfig& c) {
+// The options of the chosen strategy and replan solver, with the values in force (a text
+// setting as the file it was read from).
+nlohmann::ordered_json part_options(const SessionConfig& c, const std::vector<OptionFile>& files) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
     for (const Parameter& p : session_parameters()) {
         const bool used = std::find_if(p.used_by.begin(), p.used_by.end(), [&c](std::string_view user) {
                               return user == c.lns.strategy || user == c.lns.replanner;
                           }) != p.used_by.end();
-        if (used) out[std::string(p.name)] = parameter_value(c, p.name);
+        if (!used) continue;
+        const auto file = std::find_if(files.begin(), files.end(), [&p](const OptionFile& f) { return f.option == p.name; });
+        out[std::string(p.name)] = file != files.end() ? file->path : parameter_value(c, p.name);
     }
     return out;
 }
+
+double percent(double part, double whole) { return whole > 0.0 ? 100.0 * part / whole : 0.0; }
 }  // namespace
 
 void print_summary(const SolveReport& r) {
@@ -64,6 +69,13 @@ void print_summary(const SolveReport& r) {
                     static_cast<long long>(lns.iterations()), lns.core_time(), lns.wall_time(),
                     lns.iterations_per_second(), static_cast<long long>(lns.accepted_iterations()));
         std::printf("auc             %.1f (%.2f x 1e4)\n", lns.area_under_curve(), lns.area_under_curve() / 1e4);
+        if (strategy != nullptr && strategy->learned) {
+            const double proposition = lns.selection_time() - lns.prediction_time();
+            std::printf("overhead        proposition %.1f %%, prediction %.1f %% of core time; %.2f neighborhoods replanned "
+                        "per iteration\n",
+                        percent(proposition, lns.core_time()), percent(lns.prediction_time(), lns.core_time()),
+                        static_cast<double>(lns.neighborhoods_tried()) / static_cast<double>(lns.iterations()));
+        }
     }
     const std::int64_t soc = sum_of_costs(*r.solution);
     std::printf("final           sum of costs %lld, delay %lld\n", static_cast<long long>(soc),
@@ -111,7 +123,7 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
         settings["clock"] = std::string(budget_clock_name(c.lns.budget_clock));
         settings["time_limit_s"] = std::isfinite(c.lns.time_limit) ? json(c.lns.time_limit) : json(nullptr);
         settings["max_iterations"] = c.lns.max_iterations >= 0 ? json(c.lns.max_iterations) : json(nullptr);
-        settings["options"] = part_options(c);
+        settings["options"] = part_options(c, r.option_files);
         settings["stop_reason"] = std::string(stop_reason_name(lns.stop_reason()));
         j["lns"] = settings;
     }
@@ -129,6 +141,10 @@ nlohmann::ordered_json result_json(const SolveReport& r) {
         j["auc_1e4"] = lns.area_under_curve() / 1e4;
         j["core_time_s"] = lns.core_time();
         j["wall_time_s"] = lns.wall_time();
+        j["overhead"] = {{"proposition_s", lns.selection_time() - lns.prediction_time()},
+                         {"prediction_s", lns.prediction_time()},
+                         {"replan_s", lns.replan_time()}};
+        j["neighborhoods_tried"] = lns.neighborhoods_tried();
         json curve = json::array();
         for (const CurvePoint& p : lns.curve()) {
             curve.push_back({{"core_time_s", p.core_time}, {"wall_time_s", p.wall_time}, {"iteration", p.iteration},

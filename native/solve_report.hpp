@@ -19,6 +19,7 @@ struct SolveReport {
     const Instance& instance;
     const InitialSolveStats& initial;
     const Status& initial_status;
+    const std::vector<OptionFile>& option_files;  ///< text settings read from files
     std::int64_t initial_sum_of_costs = -1;
     const Lns* lns = nullptr;          ///< null when no LNS ran
     const Solution* solution = nullptr;  ///< final solution, null when none

@@ -1,8 +1,8 @@
 // `make web`: assembles the servable page in build/web (or the folder given as argv[2]):
 // the page's files from web/, the wasm module from build/wasm/wasm, lnslab's own instances from
 // maps/, and, when the MovingAI benchmark is on disk ($LNSLAB_MAPS, default ../shared/maps),
-// its maps and scenarios too (third-party data: copied into the build folder, never committed).
-// manifest.json tells the page what it can offer.
+// its maps and scenarios too (third-party data: copied into the build folder, never committed),
+// and the trained models of maps/models. manifest.json tells the page what it can offer.
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -46,6 +46,24 @@ function collectMaps(dir, folder, defaults) {
   return entries;
 }
 
+// Copies the trained models of the learned strategies (maps/models/<map>-<strategy>.json) to
+// out/models and lists them, so the page can offer each on the map it was trained for.
+function collectModels(strategies) {
+  const dir = path.join(root, 'maps/models');
+  if (!fs.existsSync(dir)) return [];
+  // Longest names first: "den520d-ori-svm" is an ori-svm model, not an svm one of "den520d-ori".
+  const learned = strategies.filter((e) => e.learned).map((e) => e.name).sort((a, b) => b.length - a.length);
+  const entries = [];
+  for (const file of fs.readdirSync(dir).filter((f) => f.endsWith('.json')).sort()) {
+    const stem = file.slice(0, -'.json'.length);
+    const strategy = learned.find((name) => stem.endsWith(`-${name}`));
+    if (!strategy) continue;
+    copyFile(path.join(dir, file), path.join(out, 'models', file));
+    entries.push({ map: stem.slice(0, -(strategy.length + 1)), strategy, file: `models/${file}` });
+  }
+  return entries;
+}
+
 for (const f of ['lnslab.mjs', 'lnslab.wasm']) {
   if (!fs.existsSync(path.join(wasmDir, f))) {
     console.error(`build-web: ${path.join(wasmDir, f)} is missing; build the wasm preset first`);
@@ -65,7 +83,8 @@ const lnslab = await createLnslab({ wasmBinary: fs.readFileSync(path.join(wasmDi
 const manifest = {
   bundled: collectMaps(path.join(root, 'maps'), 'maps/bundled', lnslab.bundledScenes()),
   movingai: collectMaps(movingAiDir, 'maps/movingai', lnslab.benchmarkScenes()),
+  models: collectModels(lnslab.registries().strategies),
 };
 fs.writeFileSync(path.join(out, 'manifest.json'), JSON.stringify(manifest, null, 1) + '\n');
 console.log(`build-web: ${out} (${manifest.bundled.length} bundled maps, ${manifest.movingai.length} MovingAI maps` +
-  (manifest.movingai.length ? ` from ${movingAiDir})` : `; none in ${movingAiDir})`));
+  (manifest.movingai.length ? ` from ${movingAiDir}` : `: none in ${movingAiDir}`) + `, ${manifest.models.length} trained models)`);

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages lnslab needs, only those missing.
-#   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON, GoogleTest, Google Benchmark
+#   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON, GoogleTest, Google Benchmark, dlib
 #                                    (the whole native build: `make demo`, `make bench`)
 #   scripts/install-deps.sh all      plus Emscripten, Node.js and Chromium (`make test`)
 set -euo pipefail
 
 profile="${1:-all}"
-packages=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev)
+packages=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libdlib-dev)
 if [ "$profile" = all ]; then
   packages+=(emscripten chromium)
   # Node.js runs the wasm tests; keep an existing installation (e.g. from NodeSource).

@@ -1,5 +1,10 @@
 # The determinism check runs in both builds: its pinned hash proves native and WebAssembly agree.
+# Its learned strategies' tiny models are compiled in (the wasm build reads no files).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/check-svm.json LNSLAB_CHECK_SVM_MODEL)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/check-ori-svm.json LNSLAB_CHECK_ORI_SVM_MODEL)
+configure_file(check_models.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/check_models.hpp @ONLY)
 add_executable(lnslab_determinism_check determinism_check.cpp)
+target_include_directories(lnslab_determinism_check PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(lnslab_determinism_check PRIVATE lnslab_core lnslab_warnings)
 add_test(NAME determinism_check COMMAND lnslab_determinism_check)
 
@@ -13,6 +18,7 @@ include(GoogleTest)
 add_executable(lnslab_tests
   colliding_scenes.cpp
   bandit_test.cpp
+  candidates_test.cpp
   collision_table_test.cpp
   conflicts_test.cpp
   distance_table_test.cpp
@@ -35,11 +41,13 @@ add_executable(lnslab_tests
   sipp_test.cpp
   soft_sipp_test.cpp
   space_time_astar.cpp
+  svm_test.cpp
+  svm_trainer_test.cpp
   random_scenes.cpp
   validator_test.cpp
   test_support.cpp
 )
-target_link_libraries(lnslab_tests PRIVATE lnslab_core lnslab_warnings GTest::gtest_main)
+target_link_libraries(lnslab_tests PRIVATE lnslab_core lnslab_svm_trainer lnslab_warnings GTest::gtest_main)
 # steady_clock.hpp from native/; the core's private headers, whose internals the tests check.
 target_include_directories(lnslab_tests PRIVATE ${CMAKE_SOURCE_DIR}/native ${CMAKE_SOURCE_DIR}/core/src)
 target_compile_definitions(lnslab_tests PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}")

@@ -45,7 +45,7 @@ done
   { echo "FAIL: same seed and iterations gave different solutions"; failures=$((failures + 1)); }
 grep -q '"iterations": 200,' "$work/a.json" || { echo "FAIL: iteration limit not exact"; failures=$((failures + 1)); }
 [ "$(wc -l <"$work/a.csv")" -eq 201 ] || { echo "FAIL: log should have 200 rows and a header"; failures=$((failures + 1)); }
-head -1 "$work/a.csv" | grep -q '^iteration,core_time_s,wall_time_s,strategy,neighborhood_size,old_sum_of_costs,new_sum_of_costs,accepted,selection_us,replan_us,planner_expansions$' ||
+head -1 "$work/a.csv" | grep -q '^iteration,core_time_s,wall_time_s,strategy,neighborhood_size,old_sum_of_costs,new_sum_of_costs,accepted,selection_us,replan_us,planner_expansions,prediction_us,tries$' ||
   { echo "FAIL: log header"; failures=$((failures + 1)); }
 for key in '"final"' '"auc"' '"auc_1e4"' '"curve"' '"iterations_per_second"' '"core_time_s"' '"wall_time_s"' '"stop_reason": "iteration limit"'; do
   grep -q "$key" "$work/a.json" || { echo "FAIL: result.json lacks $key"; failures=$((failures + 1)); }
@@ -101,6 +101,42 @@ expect 0 "" -- "$lnslab" gen scen --map "$work/w.map" --agents 20 --seed 4 --out
 expect 0 "" -- "$lnslab" solve --map "$work/w.map" --scen "$work/w.scen" --agents 20 --time-limit 0.2
 expect 2 "obstacle percentage must be in [0, 100)" -- "$lnslab" gen map --type random --obstacles 120 --out "$work/x.map"
 expect 2 "cannot place 500 agents" -- "$lnslab" gen scen --map "$maps/lnslab-empty-16-16.map" --agents 500 --out "$work/x.scen"
+
+# SVM-LNS: a tiny model trained on generated scenes, used by --strategy svm, refused where it
+# does not fit; learned strategies report their overheads.
+expect 0 "" -- "$lnslab" train svm --map "$map" --agents 40 --size 6 --scenes 2 --validation-scenes 1 --iterations 3 \
+  --out "$work/m.json" --log "$work/m.csv"
+grep -q '"format": "lnslab-svm-model"' "$work/m.json" || { echo "FAIL: no model written"; failures=$((failures + 1)); }
+[ "$(wc -l <"$work/m.csv")" -eq 4 ] || { echo "FAIL: training log should have 3 rows and a header"; failures=$((failures + 1)); }
+grep -q '^iteration   3/3: validation rank' "$work/out" || { echo "FAIL: training progress lines"; cat "$work/out"; failures=$((failures + 1)); }
+for run in a b; do
+  expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --seed 2 --strategy svm --model "$work/m.json" \
+    --max-iterations 40 --out "$work/svm-$run.json"
+done
+[ "$(grep solution_hash "$work/svm-a.json")" = "$(grep solution_hash "$work/svm-b.json")" ] ||
+  { echo "FAIL: svm: same seed and iterations gave different solutions"; failures=$((failures + 1)); }
+grep -q '^overhead  *proposition [0-9.]* %, prediction [0-9.]* % of core time' "$work/out" ||
+  { echo "FAIL: svm summary lacks the overhead line"; cat "$work/out"; failures=$((failures + 1)); }
+node -e '
+const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+const o = j.overhead;
+if (!(o.proposition_s > 0 && o.prediction_s > 0 && o.replan_s > 0)) throw new Error("overhead " + JSON.stringify(o));
+if (Math.abs(o.proposition_s + o.prediction_s + o.replan_s - j.core_time_s) > 1e-6) throw new Error("overhead does not add up");
+if (!(j.neighborhoods_tried >= j.iterations)) throw new Error("neighborhoods_tried " + j.neighborhoods_tried);
+if (j.lns.options.model !== process.argv[2]) throw new Error("model option " + j.lns.options.model);
+if (j.valid !== true) throw new Error("not valid");
+' "$work/svm-a.json" "$work/m.json" || failures=$((failures + 1))
+expect 2 "$work/m.json: the model was trained on map 'lnslab-random-32-32-15' (32x32), not on this 16x16 map" -- \
+  "$lnslab" solve --map "$maps/lnslab-empty-16-16.map" --scen "$maps/lnslab-empty-16-16-1.scen" --agents 20 --strategy svm --model "$work/m.json"
+expect 2 "$work/m.json: it was trained in the \"unified\" setting, for --strategy svm, not ori-svm" -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 20 --strategy ori-svm --model "$work/m.json"
+expect 2 "--strategy svm needs a trained model: give --model F (there is no " -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 20 --strategy svm
+expect 2 "--model: cannot read '$work/none.json'" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 20 --strategy svm --model "$work/none.json"
+printf '{"format": "lnslab-svm-model", "version": 1,\n "setting": }\n' >"$work/bad.json"
+expect 2 "$work/bad.json: not JSON: line 2, column 13: expected a JSON value" -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 20 --strategy svm --model "$work/bad.json"
+expect 2 "unknown strategy 'greedy'" -- "$lnslab" train svm --map "$map" --agents 20 --base greedy --out "$work/x.json"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"

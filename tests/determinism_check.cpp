@@ -3,12 +3,13 @@
 // strategy (PP replanning) and of PBS replanning, validates every solution, and compares each
 // solution hash with its pin below. Both builds must print the same hashes; a change to an
 // algorithm that alters its results must update its pin deliberately, and a new registry row
-// must add one.
+// must add one. Learned strategies run with the tiny models of tests/data (compiled in).
 
 #include <cstdio>
 #include <string>
 #include <string_view>
 
+#include "check_models.hpp"
 #include "lnslab/check/validator.hpp"
 #include "lnslab/init/initial_solver_registry.hpp"
 #include "lnslab/io/generators.hpp"
@@ -47,6 +48,8 @@ constexpr Pin kPins[] = {
     {"strategy/address", 0xd8e0c866f0321c38ULL},
     {"strategy/tackle", 0x017c4bb64ef72b8eULL},
     {"strategy/contextual", 0xd0b9e458e6bae784ULL},
+    {"strategy/svm", 0x371a02b5106d8156ULL},
+    {"strategy/ori-svm", 0x13aa3d686e345da9ULL},
     {"replan/pp", 0x8b40efd34f9dc54cULL},
     {"replan/pbs", 0x7c44aeb0f9abdf50ULL},
 };
@@ -123,6 +126,9 @@ int main() {
         LnsOptions options;
         options.strategy = std::string(entry.name);
         options.max_iterations = 300;
+        for (const OptionSpec& spec : entry.options) {
+            if (spec.name == kModelOption) options.options.set(spec, entry.name == "ori-svm" ? kCheckOriSvmModel : kCheckSvmModel);
+        }
         check("strategy/" + std::string(entry.name), mild, improved(mild, pp, options, clock));
     }
     for (const ReplannerEntry& entry : replanner_registry()) {

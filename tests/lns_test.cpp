@@ -6,6 +6,7 @@
 #include "lnslab/check/validator.hpp"
 #include "lns_fixture.hpp"
 #include "steady_clock.hpp"
+#include "test_support.hpp"
 
 namespace lnslab {
 namespace {
@@ -25,6 +26,7 @@ TEST(Lns, DelayNeverIncreasesAndEveryAcceptedSolutionIsValid) {
         for (const Acceptance acceptance : {Acceptance::kStrict, Acceptance::kNonWorsening}) {
             LnsOptions options;
             options.strategy = std::string(kind);
+            options.options = testing::strategy_options(entry, fixture.instance);
             options.acceptance = acceptance;
             options.neighborhood_size = 6;
             options.max_iterations = 150;
@@ -59,6 +61,7 @@ TEST(Lns, SameSeedSameSolutionAndTheIterationLimitIsExact) {
         const std::string_view kind = entry.name;
         LnsOptions options;
         options.strategy = std::string(kind);
+        options.options = testing::strategy_options(entry, fixture.instance);
         options.max_iterations = 77;
         options.seed = 11;
         auto a = make_lns(fixture, options, clock);

@@ -12,6 +12,7 @@
 #include "neighborhood/random_walk.hpp"
 #include "neighborhood/random_walk_prob.hpp"
 #include "lns_fixture.hpp"
+#include "test_support.hpp"
 
 namespace lnslab {
 namespace {
@@ -41,7 +42,7 @@ TEST_F(NeighborhoodTest, EveryStrategyGivesDistinctAgentsOfAboutTheAskedSize) {
     ASSERT_GT(holder.total_delay, 0);
     for (const StrategyEntry& entry : strategy_registry()) {
         const std::string_view kind = entry.name;
-        auto strategy = std::move(make_strategy(kind, instance())).value();
+        auto strategy = std::move(make_strategy(kind, instance(), testing::strategy_options(entry, instance()))).value();
         Rng rng(17);
         for (const int size : {2, 4, 8, 16, 32}) {
             int successes = 0;

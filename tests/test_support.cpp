@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "lnslab/io/map_format.hpp"
+#include "lnslab/learn/svm_features.hpp"
 
 namespace lnslab::testing {
 
@@ -43,6 +44,36 @@ Result<Instance> benchmark_instance(const std::string& map, int scenario, int ag
     const std::string map_text = read_file(maps_dir() + "/" + map + ".map");
     const std::string scen_text = read_file(maps_dir() + "/" + map + "-random-" + std::to_string(scenario) + ".scen");
     return load_instance(map_text, scen_text, agents);
+}
+
+std::string svm_test_model(const Grid& grid, SvmSetting setting) {
+    SvmModel model;
+    model.setting = setting;
+    model.weights.assign(kNeighborhoodFeatureCount, 0.0);
+    model.weights[2 * kAgentFeatureCount + 6] = 1.0;  // sum of the neighborhood's delays
+    SvmTraining& t = model.training;
+    t.map = MapIdentity::of(grid, "test");
+    t.agents = 10;
+    t.source = setting == SvmSetting::kOri ? ori_candidate_source() : CandidateSource{{"random-walk-prob"}, 6, 6, 20};
+    t.runs = 1;
+    t.scenes = 1;
+    t.validation_scenes = 1;
+    t.iterations = 1;
+    t.best_iteration = 1;
+    t.c = 0.1;
+    t.command = "handmade for the tests";
+    return write_svm_model(model);
+}
+
+OptionValues strategy_options(const StrategyEntry& entry, const Instance& instance) {
+    OptionValues values;
+    if (entry.learned) {
+        const SvmSetting setting = entry.name == "ori-svm" ? SvmSetting::kOri : SvmSetting::kUnified;
+        for (const OptionSpec& spec : entry.options) {
+            if (spec.name == kModelOption) values.set(spec, svm_test_model(instance.grid(), setting));
+        }
+    }
+    return values;
 }
 
 }  // namespace lnslab::testing

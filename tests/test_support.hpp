@@ -5,6 +5,9 @@
 #include <vector>
 
 #include "lnslab/base/clock.hpp"
+#include "lnslab/base/options.hpp"
+#include "lnslab/learn/svm_model.hpp"
+#include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lnslab/search/instance.hpp"
 
 namespace lnslab::testing {
@@ -39,5 +42,14 @@ Result<Instance> instance_from_rows(const std::vector<std::string>& rows, const 
 
 /// The first `agents` agents of `<map>-random-<scenario>.scen` from the benchmark folder.
 Result<Instance> benchmark_instance(const std::string& map, int scenario, int agents);
+
+/// A model file's text for `grid`'s map in `setting`: candidates of random-walk-prob with 6
+/// agents (unified) or Huang et al.'s (ori), preferring neighborhoods whose agents are delayed
+/// most in total (the only non-zero weight).
+std::string svm_test_model(const Grid& grid, SvmSetting setting);
+
+/// The options `entry` needs to be made for `instance`: a test model for a learned strategy
+/// (for its setting), none otherwise.
+OptionValues strategy_options(const StrategyEntry& entry, const Instance& instance);
 
 }  // namespace lnslab::testing

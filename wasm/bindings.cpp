@@ -455,13 +455,15 @@ val entry_list(std::span<const Entry> entries) {
         for (const OptionSpec& spec : e.options) options.push_back(spec.name);
         item.set("options", string_array(options));
         if constexpr (requires { e.chooses_size; }) item.set("choosesSize", e.chooses_size);
+        if constexpr (requires { e.learned; }) item.set("learned", e.learned);
         out.call<void>("push", item);
     }
     return out;
 }
 
 /// The registries: {strategies, replanners, initialSolvers}, each [{name, description, options
-/// (setting names), choosesSize (strategies)}], in the order menus list them.
+/// (setting names), choosesSize and learned (strategies)}], in the order menus list them. A
+/// learned strategy needs its `model` setting: a model file's text.
 val registry_list() {
     val out = val::object();
     out.set("strategies", entry_list(strategy_registry()));

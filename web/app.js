@@ -9,6 +9,7 @@ import { $ } from './dom.js';
 import { clearError, showError } from './error_banner.js';
 import { InstancePanel } from './instance_panel.js';
 import { loadManifest } from './instances.js';
+import { ModelStore } from './models.js';
 import { SearchPhase } from './search_phase.js';
 import { copyText, curveCsv, decodeHash, download, encodeHash, nativeCommand } from './share.js';
 import { SolveView } from './solve_view.js';
@@ -28,6 +29,7 @@ const app = {
 };
 let solverControls = null;  // made once the worker has sent the catalogue
 let compareView = null;
+const models = new ModelStore();
 
 const solveView = new SolveView({ onDropFiles: (files) => instancePanel.openFiles(files) });
 const instancePanel = new InstancePanel({ onLoad: loadInstance, onPaths: openPaths, loadedTexts: () => app.texts });
@@ -122,6 +124,7 @@ async function loadInstance() {
   solveView.setInstance(loaded.instance);
   app.phase = SearchPhase.LOADED;
   setStatus('Ready: press Start.');
+  solverControls?.showModel();
   updateButtons();
   updateShare();
 }
@@ -162,7 +165,13 @@ async function ensureStarted() {
   if (app.phase !== SearchPhase.LOADED) return false;
   clearError();
   const settings = solverControls.settings();
-  const configured = await app.client.request('configure', { config: solverControls.sessionConfig(settings) });
+  const modelFields = await solverControls.modelConfig(settings.strategy);
+  if (!modelFields) {
+    showError(models.missing(settings.strategy, instancePanel.map));
+    return false;
+  }
+  const config = { ...solverControls.sessionConfig(settings), ...modelFields };
+  const configured = await app.client.request('configure', { config });
   if (!configured.ok) {
     showError(`Bad solver settings: ${configured.message}`);
     return false;
@@ -319,11 +328,14 @@ async function main() {
     return;
   }
   const catalogue = new Catalogue(hello);
-  solverControls = new SolverControls(catalogue, { onChange: settingsChanged });
+  models.setManifest(manifest);
+  solverControls = new SolverControls(catalogue, { onChange: settingsChanged, models, currentMap: () => instancePanel.map });
   compareView = new CompareView({
     catalogue,
     getInstance: () => (app.texts && app.instance ? { ...app.texts, agents: instancePanel.agents() } : null),
     getBaseConfig: () => solverControls.sessionConfig(),
+    getModelConfig: async (strategy) => solverControls.modelConfig(strategy),
+    describeMissingModel: (strategy) => models.missing(strategy, instancePanel.map),
     onChange: updateShare,
     showError,
   });

@@ -28,9 +28,10 @@ const RunState = Object.freeze({
 export class CompareView {
   /** `catalogue` lists what the core offers; `getInstance()` gives the loaded {mapText, scenText,
    * agents, ...} or null; `getBaseConfig()` the solver panel's session configuration, which each
-   * row's strategy, M and replan solver override. */
-  constructor({ catalogue, getInstance, getBaseConfig, onChange, showError }) {
-    Object.assign(this, { catalogue, getInstance, getBaseConfig, onChange, showError });
+   * row's strategy, M and replan solver override; `getModelConfig(strategy)` the fields a learned
+   * strategy needs (its model; null when there is none: `describeMissingModel(strategy)` says so). */
+  constructor({ catalogue, getInstance, getBaseConfig, getModelConfig, describeMissingModel, onChange, showError }) {
+    Object.assign(this, { catalogue, getInstance, getBaseConfig, getModelConfig, describeMissingModel, onChange, showError });
     this.config = [];
     this.runs = [];
     this.clients = [];
@@ -180,10 +181,20 @@ export class CompareView {
       this.showError('The comparison budget must be positive.');
       return;
     }
+    const base = this.getBaseConfig();
+    const modelFields = [];
+    for (const row of this.config) {
+      const fields = await this.getModelConfig(row.strategy);
+      if (!fields) {
+        this.showError(`Comparison: ${this.describeMissingModel(row.strategy)}`);
+        return;
+      }
+      modelFields.push(fields);
+    }
+    if (generation !== this.generation) return;
     $('compare-run').disabled = true;
     $('compare-stop').disabled = false;
-    const base = this.getBaseConfig();
-    this.runs = this.config.map((row, k) => ({ row, k, state: RunState.WAITING, curve: [], stats: null }));
+    this.runs = this.config.map((row, k) => ({ row, k, state: RunState.WAITING, curve: [], stats: null, modelFields: modelFields[k] }));
     this.renderResults();
     this.setStatus(`Computing the shared initial solution (${base.init}, seed ${base.seed})…`);
     const initial = new SolverClient();
@@ -258,7 +269,7 @@ export class CompareView {
       (async () => {
         const steps = [
           ['load', { mapText: instance.mapText, scenText: instance.scenText, agents: instance.agents }],
-          ['configure', { config: { ...config, ...run.row } }],
+          ['configure', { config: { ...config, ...run.row, ...run.modelFields } }],
           ['startFrom', { pathsText }],
           ['run', { pace: 0, countersOnly: true }],
         ];

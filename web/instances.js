@@ -4,14 +4,15 @@
 
 import { mapFileName } from './share.js';
 
-/** The manifest: {bundled: [...], movingai: [...]}, each {map, folder, scenarios, agents, defaultScenario}. */
+/** The manifest: {bundled: [...], movingai: [...]}, each {map, folder, scenarios, agents, defaultScenario}, and
+ * models: [{map, strategy, file}] (trained models of learned strategies). */
 export async function loadManifest() {
   try {
     const response = await fetch('manifest.json');
     if (!response.ok) throw new Error(response.statusText);
     return await response.json();
   } catch {
-    return { bundled: [], movingai: [] };
+    return { bundled: [], movingai: [], models: [] };
   }
 }
 

@@ -33,12 +33,19 @@ export function setUpControl(control, parameter, entries) {
 }
 
 /** A labelled control for `parameter` (an option of a strategy, replan or initial solver): a
- * <label> holding the option's name, the control (id `option-<name>`) and its description. */
+ * <label> holding the option's name, the control (id `option-<name>`) and its description. A
+ * text setting (a file's contents, such as a model) gets a file picker. */
 export function makeLabelledControl(parameter) {
   const control = document.createElement(parameter.type === 'choice' ? 'select' : 'input');
   control.id = `option-${parameter.name}`;
   control.name = parameter.name;
-  setUpControl(control, parameter);
+  if (parameter.type === 'text') {
+    control.type = 'file';
+    control.accept = '.json';
+    control.title = parameter.description;
+  } else {
+    setUpControl(control, parameter);
+  }
   const hint = document.createElement('span');
   hint.className = 'hint';
   hint.textContent = parameter.description;

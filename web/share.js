@@ -90,8 +90,9 @@ function mapPath(map) {
 }
 
 /** The shell commands (run from the repository root after `make build`) that solve the same
- * instance with the same seed and configuration natively: every general setting, and
- * `--<name> <value>` for each option in `solver.options` (those changed from their defaults). */
+ * instance with the same seed and configuration natively: every general setting,
+ * `--<name> <value>` for each option in `solver.options` (those changed from their defaults) and
+ * `--<name> <file>` for each opened file in `solver.files` (e.g. a model). */
 export function nativeCommand(state) {
   const lnslab = 'build/native/native/lnslab';
   const lines = [];
@@ -118,6 +119,8 @@ export function nativeCommand(state) {
     `--strategy ${solver.strategy}`, `--neighborhood-size ${solver.neighborhoodSize}`, `--accept ${solver.accept}`,
     `--time-limit ${solver.budget}`,
     ...Object.entries(solver.options ?? {}).map(([name, text]) => `--${name} ${quote(String(text))}`),
+    // An opened model is named by its file; a shipped one the command line finds by itself.
+    ...Object.entries(solver.files ?? {}).map(([name, file]) => `--${name} ${quote(file)}`),
   ];
   lines.push(`${lnslab} solve ${options.join(' ')}`);
   return lines.join(' && \\\n  ');

@@ -22,10 +22,13 @@ const GENERAL_CONTROLS = Object.freeze([
 
 export class SolverControls {
   /** Sets the panel up from `catalogue` with the core's defaults; `onChange()` hears of every
-   * edit. */
-  constructor(catalogue, { onChange }) {
+   * edit; `models` (a ModelStore) and `currentMap()` (the map source) tell which model a learned
+   * strategy uses, shown in its form, where a model file can be opened. */
+  constructor(catalogue, { onChange, models, currentMap }) {
     this.catalogue = catalogue;
     this.onChange = onChange;
+    this.models = models;
+    this.currentMap = currentMap;
     this.optionTexts = new Map();  // the parts' options the user has set, by setting name
     this.shownParts = '';          // the chosen parts (as JSON) whose options the form shows
     for (const c of GENERAL_CONTROLS) {
@@ -40,9 +43,13 @@ export class SolverControls {
 
   /** The settings, as text: {init, replan, strategy, neighborhoodSize, accept, budget,
    * initTimeLimit, seed, pace, options: {setting name: text} for each option of a chosen part
-   * changed from its default}. */
+   * changed from its default, files: {setting name: file name} for an opened model}. Models
+   * themselves are not settings here: see modelConfig(). */
   settings() {
-    const out = { pace: $('pace').value, options: this.changedOptions() };
+    const out = { pace: $('pace').value, options: this.changedOptions(), files: {} };
+    const strategy = $('strategy').value;
+    const model = this.catalogue.entry('strategy', strategy)?.learned && this.models.find(strategy, this.currentMap());
+    if (model?.opened) out.files.model = model.name;
     for (const c of GENERAL_CONTROLS) out[c.field] = readControl($(c.id), this.catalogue.parameter(c.parameter));
     return out;
   }
@@ -70,6 +77,20 @@ export class SolverControls {
     this.showChosenParts();
   }
 
+  /** The configure() fields strategy `strategy` needs beyond sessionConfig(): {model: text} for a
+   * learned one ({} for the others), or null when it has no model for the map. */
+  async modelConfig(strategy) {
+    if (!this.catalogue.entry('strategy', strategy)?.learned) return {};
+    const text = await this.models.text(strategy, this.currentMap());
+    return text === null ? null : { [this.catalogue.parameter('model').key]: text };
+  }
+
+  /** Shows, in the options form, which model the chosen learned strategy uses on the current map. */
+  showModel() {
+    const status = document.getElementById('model-status');
+    if (status) status.textContent = this.models.describe($('strategy').value, this.currentMap());
+  }
+
   chosenParts() {
     return { init: $('init').value, strategy: $('strategy').value, replan: $('replan').value };
   }
@@ -79,7 +100,7 @@ export class SolverControls {
     for (const { parameters } of this.catalogue.optionsOf(this.chosenParts())) {
       for (const p of parameters) {
         const text = this.optionTexts.get(p.name);
-        if (text !== undefined && text !== p.default) out[p.name] = text;
+        if (p.type !== 'text' && text !== undefined && text !== p.default) out[p.name] = text;
       }
     }
     return out;
@@ -106,14 +127,30 @@ export class SolverControls {
       group.append(legend);
       for (const p of parameters) {
         const { label, control } = makeLabelledControl(p);
-        if (this.optionTexts.has(p.name)) writeControl(control, p, this.optionTexts.get(p.name));
-        control.addEventListener('change', () => {
-          this.optionTexts.set(p.name, readControl(control, p));
-          this.onChange();
-        });
+        if (p.type === 'text') {
+          // A model file: read it, keep it for this strategy, show which model is in use.
+          const status = document.createElement('span');
+          status.id = 'model-status';
+          status.className = 'hint';
+          label.append(status);
+          control.addEventListener('change', async () => {
+            const [file] = control.files;
+            if (!file) return;
+            this.models.open(entry.name, { name: file.name, text: await file.text() });
+            this.showModel();
+            this.onChange();
+          });
+        } else {
+          if (this.optionTexts.has(p.name)) writeControl(control, p, this.optionTexts.get(p.name));
+          control.addEventListener('change', () => {
+            this.optionTexts.set(p.name, readControl(control, p));
+            this.onChange();
+          });
+        }
         group.append(label);
       }
       form.append(group);
     }
+    this.showModel();
   }
 }

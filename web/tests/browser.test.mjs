@@ -144,3 +144,34 @@ test('a malformed .map shows the parser error', async () => {
   await page.screenshot({ path: path.join(shots, 'error.png') });
   assert.deepEqual(browser.errors, []);
 });
+
+test('a learned strategy says it needs a model where none is shipped', async () => {
+  const svm = registries.strategies.find((e) => e.name === 'svm');
+  assert.equal(svm.learned, true);
+  await openPage('#map=bundled:lnslab-random-32-32-15&scen=lnslab-random-32-32-15-1.scen&agents=100&strategy=svm');
+  assert.match(await page.textContent('#model-status'), /^No model for this map: open one/);
+  await page.click('#start');
+  await page.waitForSelector('#error:not([hidden])');
+  assert.match(await page.textContent('#error'), /^svm needs a trained model\. No model for this map/);
+  assert.doesNotMatch(await page.textContent('#native-command'), /--model/);
+  assert.deepEqual(browser.errors, []);
+});
+
+test('svm solves a benchmark map with its shipped model', async (t) => {
+  const manifest = JSON.parse(fs.readFileSync(path.join(web, 'manifest.json'), 'utf8'));
+  const model = manifest.models.find((m) => m.strategy === 'svm' && manifest.movingai.some((e) => e.map === m.map));
+  if (!model) {
+    t.skip('this build has no MovingAI map with a shipped svm model');
+    return;
+  }
+  const entry = manifest.movingai.find((e) => e.map === model.map);
+  await openPage(`#map=movingai:${model.map}&scen=${entry.defaultScenario}&agents=${entry.agents}&strategy=svm&budget=3`);
+  assert.equal(await page.textContent('#model-status'), `Model: ${model.map}-svm.json, shipped with lnslab for this map.`);
+  await page.click('#start');
+  await waitForStatus(/Searching|Finished/, 30000);
+  await waitForStatus(/Finished/, 30000);
+  assert.ok(await numberIn(page, '#iterations') > 0);
+  assert.ok(await numberIn(page, '#delay') < await numberIn(page, '#initial-delay'));
+  assert.match(await page.textContent('#neighborhood'), /^Iteration \d+: /);
+  assert.deepEqual(browser.errors, []);
+});

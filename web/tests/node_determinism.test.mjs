@@ -79,6 +79,51 @@ for (const c of cases) {
   });
 }
 
+// The learned strategies with the determinism check's tiny models, on the map they were trained
+// on, from a scenario the module generates.
+for (const strategy of ['svm', 'ori-svm']) {
+  test(`wasm equals native: ${strategy} with its test model, 120 iterations`, () => {
+    const data = path.join(root, 'tests/data');
+    const checkMap = fs.readFileSync(path.join(data, 'determinism-check.map'), 'utf8');
+    const model = path.join(data, `check-${strategy}.json`);
+    const generated = lnslab.generateScenario(checkMap, 'determinism-check.map', 110, 9);
+    assert.ok(generated.ok, generated.message);
+    const scen = path.join(work, `check-${strategy}.scen`);
+    fs.writeFileSync(scen, generated.scenText);
+    const out = path.join(work, `check-${strategy}.json`);
+    execFileSync(cli, ['solve', '--map', path.join(data, 'determinism-check.map'), '--scen', scen, '--agents', '110', '--seed', '4',
+      '--strategy', strategy, '--model', model, '--max-iterations', '120', '--out', out], { stdio: ['ignore', 'ignore', 'inherit'] });
+    const native = JSON.parse(fs.readFileSync(out, 'utf8'));
+    const session = new lnslab.Session();
+    assert.ok(session.load(checkMap, generated.scenText, 110).ok);
+    const configured = session.configure({ seed: 4, strategy, model: fs.readFileSync(model, 'utf8'), maxIterations: 120 });
+    assert.ok(configured.ok, configured.message);
+    assert.ok(session.start().ok);
+    const report = runToEnd(session);
+    assert.equal(report.iterations, 120);
+    assert.equal(report.sumOfCosts, native.final.sum_of_costs);
+    assert.equal(session.solutionHash(), native.solution_hash);
+    assert.ok(native.neighborhoods_tried > 120, 'some iterations tried several candidates');
+  });
+}
+
+test('a model for another map or setting is refused with its reason', () => {
+  const session = loadedSession();
+  const model = fs.readFileSync(path.join(root, 'tests/data/check-svm.json'), 'utf8');
+  assert.deepEqual(session.configure({ strategy: 'svm', model }), {
+    ok: false,
+    message: "model: the model was trained on map 'determinism-check' (24x24), not on this 32x32 map",
+  });
+  assert.deepEqual(session.configure({ strategy: 'svm' }), {
+    ok: false,
+    message: 'svm needs a trained model: give --model F (maps/models/ holds one per benchmark map; lnslab train svm makes others)',
+  });
+  assert.deepEqual(session.configure({ strategy: 'svm', model: '{"format": "lnslab-svm-model", "version": 2}' }), {
+    ok: false,
+    message: 'model: model format version 2 is not supported (this lnslab reads version 1)',
+  });
+});
+
 test('wasm startFrom equals native --init-paths', () => {
   const initPaths = path.join(work, 'init.txt');
   nativeSolve(['--seed', '2', '--time-limit', '0', '--paths', initPaths]);

@@ -86,15 +86,26 @@ test('the native command carries the options of each part, and the CLI accepts t
   const session = new lnslab.Session();
   assert.ok(session.load(fs.readFileSync(path.join(root, 'maps/lnslab-empty-16-16.map'), 'utf8'),
     fs.readFileSync(path.join(root, 'maps/lnslab-empty-16-16-2.scen'), 'utf8'), 30).ok);
+  // A learned strategy needs a model of the map, opened as a file: train a tiny one per setting.
+  const models = fs.mkdtempSync(path.join(os.tmpdir(), 'lnslab-share-models-'));
+  const modelFor = (strategy) => {
+    const file = path.join(models, `${strategy}.json`);
+    execSync(`build/native/native/lnslab train svm --map maps/lnslab-empty-16-16.map --agents 20 --scenes 1 ` +
+      `--validation-scenes 1 --iterations 2 ${strategy === 'ori-svm' ? '--setting ori' : '--size 4'} --out ${file}`, { cwd: root });
+    return file;
+  };
   for (const [part, entries] of Object.entries(parts)) {
     for (const entry of entries.filter((e) => e.options.length > 0)) {
       // Text options (e.g. a model file's contents) have no default worth passing on.
       const options = Object.fromEntries(entry.options.filter((name) => parameters.get(name).type !== 'text')
         .map((name) => [name, parameters.get(name).default]));
-      const command = nativeCommand({ ...state, solver: { ...solver, [part]: entry.name, options } });
+      const files = entry.learned ? { model: modelFor(entry.name) } : {};
+      const command = nativeCommand({ ...state, solver: { ...solver, [part]: entry.name, options, files } });
       assert.match(command, new RegExp(` --${part} ${entry.name} `));
       for (const name of Object.keys(options)) assert.match(command, new RegExp(` --${name} \\S+`), name);
+      if (entry.learned) assert.match(command, / --model \S+\.json$/);
       assert.equal(nativeSumOfDistances(command), session.instance().sumOfDistances, command);
     }
   }
+  fs.rmSync(models, { recursive: true, force: true });
 });

@@ -1,5 +1,8 @@
 #include "lnslab/lns/lns.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "lnslab/neighborhood/strategy_registry.hpp"
@@ -61,7 +64,8 @@ Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution init
         if (p.empty()) return Status::error("initial solution has an empty path");
     }
     std::unique_ptr<Lns> lns(new Lns(instance, std::move(initial), options, clock));
-    Result<std::unique_ptr<NeighborhoodStrategy>> strategy = make_strategy(options.strategy, instance, options.options);
+    Result<std::unique_ptr<NeighborhoodStrategy>> strategy =
+        make_strategy(options.strategy, instance, options.options, &clock);
     if (!strategy.is_ok()) return strategy.status();
     Result<std::unique_ptr<Replanner>> replanner = make_replanner(options.replanner, instance, lns->rng_, options.options);
     if (!replanner.is_ok()) return replanner.status();
@@ -120,30 +124,19 @@ bool Lns::iterate() {
         record.strategy = strategy_->last_choice();
     }
     const double chosen = clock_.now_seconds();
+    if (!all_agents) record.prediction_us = strategy_->last_prediction_seconds() * 1e6;
 
     if (selected && !neighborhood_.empty()) {
-        std::int64_t old_cost = 0;
-        for (const int a : neighborhood_) {
-            old_cost += path_cost(solution_[static_cast<std::size_t>(a)]);
-            table_.remove(a, solution_[static_cast<std::size_t>(a)]);
+        // A ranked strategy offers its next candidate while the loop rejects them, each replan
+        // within its cap; rule-based strategies offer one neighborhood.
+        const double cap = all_agents ? std::numeric_limits<double>::infinity() : strategy_->replan_time_cap();
+        for (;;) {
+            const bool accepted =
+                std::isinf(cap) ? replan_neighborhood(deadline, !all_agents, record)
+                                : replan_neighborhood(Deadline(clock_, std::min(cap, deadline.remaining())), true, record);
+            if (accepted || all_agents || deadline.expired() || !strategy_->next_candidate(neighborhood_)) break;
         }
-        if (new_paths_.size() < neighborhood_.size()) new_paths_.resize(neighborhood_.size());
-        const std::int64_t limit = options_.acceptance == Acceptance::kStrict ? old_cost - 1 : old_cost;
-        const std::int64_t expansions_before = replanner_->planner_stats().expansions;
-        const bool replanned =
-            replanner_->replan(neighborhood_, limit, table_, std::span<Path>(new_paths_.data(), neighborhood_.size()),
-                               &deadline);
-        std::int64_t gain = 0;
-        if (replanned) {
-            commit(old_cost);
-            gain = record.old_sum_of_costs - sum_of_costs_;
-            record.accepted = true;
-        } else {
-            for (const int a : neighborhood_) table_.insert(a, solution_[static_cast<std::size_t>(a)]);
-        }
-        record.planner_expansions = replanner_->planner_stats().expansions - expansions_before;
-        if (!all_agents) strategy_->observe({gain, static_cast<int>(neighborhood_.size()), record.planner_expansions});
-        record.neighborhood_size = static_cast<int>(neighborhood_.size());
+        if (!all_agents) record.strategy = strategy_->last_choice();
     } else {
         neighborhood_.clear();
         ++failed_selections_;
@@ -151,6 +144,9 @@ bool Lns::iterate() {
     const double ended = clock_.now_seconds();
 
     core_time_ += ended - began;
+    selection_time_ += chosen - began;
+    prediction_time_ += record.prediction_us * 1e-6;
+    neighborhoods_tried_ += record.tries;
     record.core_time = core_time_;
     record.wall_time = ended - wall_start_;
     record.new_sum_of_costs = sum_of_costs_;
@@ -162,6 +158,36 @@ bool Lns::iterate() {
     }
     last_ = record;
     return true;
+}
+
+// Replans the current neighborhood against everyone else within `deadline`, keeps the result
+// if the acceptance rule allows, tells the strategy if `observed`, and returns whether it was kept.
+bool Lns::replan_neighborhood(const Deadline& deadline, bool observed, IterationRecord& record) {
+    std::int64_t old_cost = 0;
+    for (const int a : neighborhood_) {
+        old_cost += path_cost(solution_[static_cast<std::size_t>(a)]);
+        table_.remove(a, solution_[static_cast<std::size_t>(a)]);
+    }
+    if (new_paths_.size() < neighborhood_.size()) new_paths_.resize(neighborhood_.size());
+    const std::int64_t limit = options_.acceptance == Acceptance::kStrict ? old_cost - 1 : old_cost;
+    const std::int64_t expansions_before = replanner_->planner_stats().expansions;
+    const bool replanned = replanner_->replan(
+        neighborhood_, limit, table_, std::span<Path>(new_paths_.data(), neighborhood_.size()), &deadline);
+    const std::int64_t cost_before = sum_of_costs_;
+    if (replanned) {
+        commit(old_cost);
+        record.accepted = true;
+    } else {
+        for (const int a : neighborhood_) table_.insert(a, solution_[static_cast<std::size_t>(a)]);
+    }
+    const std::int64_t expansions = replanner_->planner_stats().expansions - expansions_before;
+    record.planner_expansions += expansions;
+    record.neighborhood_size = static_cast<int>(neighborhood_.size());
+    ++record.tries;
+    if (observed) {
+        strategy_->observe({cost_before - sum_of_costs_, static_cast<int>(neighborhood_.size()), expansions});
+    }
+    return replanned;
 }
 
 void Lns::commit(std::int64_t old_cost) {

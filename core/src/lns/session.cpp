@@ -1,6 +1,7 @@
 #include "lnslab/lns/session.hpp"
 
 #include "lnslab/init/initial_solver_registry.hpp"
+#include "lnslab/neighborhood/strategy_registry.hpp"
 
 #include "lnslab/io/paths_format.hpp"
 #include "lnslab/check/validator.hpp"
@@ -31,6 +32,13 @@ void Session::load(Instance instance) {
 
 Status Session::configure(const SessionConfig& config) {
     if (Status s = check_session_config(config); !s.is_ok()) return s;
+    // The strategy's options (e.g. a learned strategy's model, which must fit the map) are
+    // checked against the loaded instance now, before an initial solver runs for nothing.
+    if (instance_) {
+        Result<std::unique_ptr<NeighborhoodStrategy>> strategy =
+            make_strategy(config.lns.strategy, *instance_, config.lns.options);
+        if (!strategy.is_ok()) return strategy.status();
+    }
     config_ = config;
     return Status::ok();
 }

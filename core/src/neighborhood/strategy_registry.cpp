@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "learn/svm_strategy.hpp"
 #include "neighborhood/adaptive.hpp"
 #include "neighborhood/address.hpp"
 #include "neighborhood/bandit.hpp"
@@ -50,6 +51,10 @@ const StrategyEntry kStrategies[] = {
      TackleStrategy::kOptions, construct<TackleStrategy>},
     {"contextual", "lnslab's contextual bandit: LinUCB over (heuristic, size) pairs from a context of the search",
      ContextualStrategy::kOptions, construct<ContextualStrategy>, true},
+    {"svm", "SVM-LNS (Huang et al. 2022): a trained linear model ranks 20 candidates of its base strategy and size",
+     kSvmOptions, SvmStrategy::make_unified, true, true},
+    {"ori-svm", "SVM-LNS in Huang et al.'s setting: ranks candidates of random-walk or intersection, sizes 5-16",
+     kSvmOptions, SvmStrategy::make_ori, true, true},
 };
 
 }  // namespace
@@ -64,11 +69,11 @@ const StrategyEntry* find_strategy(std::string_view name) {
 }
 
 Result<std::unique_ptr<NeighborhoodStrategy>> make_strategy(std::string_view name, const Instance& instance,
-                                                            const OptionValues& values) {
+                                                            const OptionValues& values, const Clock* clock) {
     const StrategyEntry* entry = find_strategy(name);
     if (entry == nullptr) return Status::error("unknown strategy '" + std::string(name) + "'");
     const OptionReader reader(entry->options, values);
-    return entry->make(StrategyContext{instance, reader});
+    return entry->make(StrategyContext{instance, reader, clock});
 }
 
 }  // namespace lnslab

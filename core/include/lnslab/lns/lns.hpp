@@ -58,14 +58,19 @@ struct IterationRecord {
     std::int64_t index = 0;            ///< 1-based
     double core_time = 0.0;            ///< total core seconds after this iteration
     double wall_time = 0.0;            ///< total wall seconds after this iteration
-    std::string_view strategy;         ///< heuristic that chose the neighborhood
-    int neighborhood_size = 0;         ///< agents replanned; 0 when selection found none
+    std::string_view strategy;         ///< heuristic that chose the (last tried) neighborhood
+    int neighborhood_size = 0;         ///< agents of the last neighborhood replanned; 0 when selection found none
     std::int64_t old_sum_of_costs = 0; ///< of the whole solution before the iteration
     std::int64_t new_sum_of_costs = 0; ///< of the whole solution after it
     bool accepted = false;
-    double selection_us = 0.0;         ///< microseconds choosing the neighborhood
-    double replan_us = 0.0;            ///< microseconds removing, replanning and reinserting
-    std::int64_t planner_expansions = 0;  ///< single-agent search expansions of the replan
+    double selection_us = 0.0;         ///< microseconds choosing the neighborhood (ranked strategies: proposing
+                                       ///< every candidate and predicting)
+    double prediction_us = 0.0;        ///< the part of selection_us spent predicting (features and model)
+    double replan_us = 0.0;            ///< microseconds removing, replanning and reinserting (every try)
+    std::int64_t planner_expansions = 0;  ///< single-agent search expansions of the replans
+    /// Neighborhoods replanned: 1 (0 when selection found none); a ranked strategy's candidates
+    /// are tried best first until one is accepted, so up to its number of candidates.
+    int tries = 0;
 };
 
 /// Why the search ended.
@@ -127,6 +132,14 @@ public:
     std::int64_t failed_selections() const { return failed_selections_; }
     /// Core seconds so far.
     double core_time() const { return core_time_; }
+    /// Core seconds spent choosing neighborhoods (proposing and predicting, for ranked strategies).
+    double selection_time() const { return selection_time_; }
+    /// The part of selection_time() spent predicting (features and model of ranked strategies).
+    double prediction_time() const { return prediction_time_; }
+    /// Core seconds spent replanning (every neighborhood tried).
+    double replan_time() const { return core_time_ - selection_time_; }
+    /// Neighborhoods replanned over all iterations (more than the iterations for ranked strategies).
+    std::int64_t neighborhoods_tried() const { return neighborhoods_tried_; }
     /// Iterations per second of core time (0 before any core time).
     double iterations_per_second() const {
         return core_time_ > 0.0 ? static_cast<double>(iterations()) / core_time_ : 0.0;
@@ -150,6 +163,7 @@ private:
     Lns(const Instance& instance, Solution initial, const LnsOptions& options, const Clock& clock);
 
     double budget_used() const { return options_.budget_clock == BudgetClock::kCore ? core_time_ : wall_time(); }
+    bool replan_neighborhood(const Deadline& deadline, bool observed, IterationRecord& record);
     void commit(std::int64_t old_cost);
 
     const Instance& instance_;
@@ -169,6 +183,9 @@ private:
     std::int64_t accepted_ = 0;
     std::int64_t failed_selections_ = 0;
     double core_time_ = 0.0;
+    double selection_time_ = 0.0;
+    double prediction_time_ = 0.0;
+    std::int64_t neighborhoods_tried_ = 0;
     double wall_start_ = 0.0;
     std::vector<CurvePoint> curve_;
 };

@@ -44,7 +44,8 @@ public:
     /// Uses an instance built elsewhere (e.g. generated). Drops any search.
     void load(Instance instance);
 
-    /// Sets solver options; takes effect at the next start(). Checks them.
+    /// Sets solver options; takes effect at the next start(). Checks them, the strategy's options
+    /// against the loaded instance if there is one (e.g. that a model fits the map).
     Status configure(const SessionConfig& config);
 
     /// Runs the initial solver (blocking, bounded by its time limit) and prepares the LNS.

@@ -5,6 +5,7 @@
 /// agents only; they never plan paths.
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -42,7 +43,9 @@ struct ArmReport {
     int last = -1;                         ///< the arm chosen by the last select(), or -1
 };
 
-/// A neighborhood selection heuristic.
+/// A neighborhood selection heuristic. Rule-based strategies offer one neighborhood per
+/// iteration; ranked ones (the learned strategies) propose several, order them, and offer the
+/// next through next_candidate() while the loop rejects them.
 class NeighborhoodStrategy {
 public:
     virtual ~NeighborhoodStrategy() = default;
@@ -54,9 +57,25 @@ public:
     /// Name of the heuristic that chose the last neighborhood (Adaptive reports its chosen arm).
     virtual std::string_view last_choice() const = 0;
 
-    /// Tells the strategy how the last neighborhood fared. Called only after a successful
-    /// select().
+    /// Tells the strategy how the last neighborhood fared: after each neighborhood replanned
+    /// (the one of a successful select(), then each of next_candidate()).
     virtual void observe(const NeighborhoodOutcome& outcome) { (void)outcome; }
+
+    /// After the loop rejected the replan of the last neighborhood offered, puts the next one of
+    /// this iteration into `agents` and returns true, or returns false when there is none (always,
+    /// for rule-based strategies).
+    virtual bool next_candidate(std::vector<int>& agents) {
+        (void)agents;
+        return false;
+    }
+
+    /// Seconds one replan of this strategy's neighborhoods may take, within the time limit
+    /// (infinity: only the time limit bounds it).
+    virtual double replan_time_cap() const { return std::numeric_limits<double>::infinity(); }
+
+    /// Seconds of the last select() spent predicting (features and model), as opposed to
+    /// proposing; 0 for strategies without a model.
+    virtual double last_prediction_seconds() const { return 0.0; }
 
     /// The arms of a strategy that learns which heuristic or size to use (empty otherwise): what
     /// the teaching view charts.

@@ -8,6 +8,7 @@
 #include <span>
 #include <string_view>
 
+#include "lnslab/base/clock.hpp"
 #include "lnslab/base/options.hpp"
 #include "lnslab/base/status.hpp"
 #include "lnslab/neighborhood/strategy.hpp"
@@ -19,6 +20,9 @@ namespace lnslab {
 struct StrategyContext {
     const Instance& instance;     ///< kept by reference by the strategy
     const OptionReader& options;  ///< its options, or their defaults
+    /// The search's clock, for strategies that report how their selection time splits (kept by
+    /// reference; null: not measured). Never let it steer a choice: equal seeds give equal runs.
+    const Clock* clock = nullptr;
 };
 
 /// One registered strategy.
@@ -30,7 +34,13 @@ struct StrategyEntry {
     Result<std::unique_ptr<NeighborhoodStrategy>> (*make)(const StrategyContext& context);
     /// True when the strategy chooses neighborhood sizes itself, ignoring --neighborhood-size.
     bool chooses_size = false;
+    /// True when it ranks candidates with a trained model, given as the text of its "model"
+    /// option (kModelOption); front ends read the model file.
+    bool learned = false;
 };
+
+/// The option holding a learned strategy's model, as JSON text.
+inline constexpr std::string_view kModelOption = "model";
 
 /// Every strategy, in the order front ends list them.
 std::span<const StrategyEntry> strategy_registry();
@@ -38,9 +48,11 @@ std::span<const StrategyEntry> strategy_registry();
 /// The strategy named `name`, or null.
 const StrategyEntry* find_strategy(std::string_view name);
 
-/// A new strategy named `name` for `instance` with option values `values` (the rest default);
-/// fails for an unknown name or options that do not fit.
+/// A new strategy named `name` for `instance` with option values `values` (the rest default),
+/// timing its phases on `clock` if given; fails for an unknown name or options that do not fit
+/// (e.g. a learned strategy's model that is missing, malformed or made for another map).
 Result<std::unique_ptr<NeighborhoodStrategy>> make_strategy(std::string_view name, const Instance& instance,
-                                                            const OptionValues& values = {});
+                                                            const OptionValues& values = {},
+                                                            const Clock* clock = nullptr);
 
 }  // namespace lnslab

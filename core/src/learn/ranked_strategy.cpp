@@ -1,0 +1,44 @@
+#include "learn/ranked_strategy.hpp"
+
+#include "lnslab/learn/ranking.hpp"
+
+namespace lnslab {
+
+RankedStrategy::RankedStrategy(CandidateProposer proposer, const Clock* clock)
+    : proposer_(std::move(proposer)), clock_(clock) {}
+
+bool RankedStrategy::select(const SearchView& view, int size, Rng& rng, std::vector<int>& agents) {
+    (void)size;  // sizes come from the candidate source
+    agents.clear();
+    next_ = 0;
+    order_.clear();
+    prediction_seconds_ = 0.0;
+    proposer_.propose(view, rng, candidates_);
+    if (candidates_.empty()) return false;
+    const double began = clock_ != nullptr ? clock_->now_seconds() : 0.0;
+    scores_.resize(static_cast<std::size_t>(candidates_.size()));
+    score(view, candidates_, scores_);
+    order_by_score(scores_, order_);
+    if (clock_ != nullptr) prediction_seconds_ = clock_->now_seconds() - began;
+    offer(agents);
+    return true;
+}
+
+bool RankedStrategy::next_candidate(std::vector<int>& agents) {
+    if (next_ >= static_cast<int>(order_.size())) return false;
+    offer(agents);
+    return true;
+}
+
+void RankedStrategy::offer(std::vector<int>& agents) {
+    const std::span<const int> chosen = candidates_.agents(order_[static_cast<std::size_t>(next_)]);
+    agents.assign(chosen.begin(), chosen.end());
+    ++next_;
+}
+
+std::string_view RankedStrategy::last_choice() const {
+    if (next_ == 0) return "none";
+    return candidates_.heuristic(order_[static_cast<std::size_t>(next_ - 1)]);
+}
+
+}  // namespace lnslab

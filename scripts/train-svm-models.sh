@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Trains the SVM-LNS models shipped in maps/models/, one after another at the lowest priority:
+# per benchmark map one for `--strategy svm` (the paper's unified setting: lnslab's best
+# rule-based strategy and size on the map, at its medium agent count) and one for
+# `--strategy ori-svm` (Huang et al.'s setting and agent counts). Each run writes
+# maps/models/<map>-<strategy>.json, its per-iteration CSV and its console output to
+# maps/models/logs/. Needs the MovingAI maps ($LNSLAB_MAPS, default ../shared/maps).
+#   scripts/train-svm-models.sh [map ...]     (default: all six)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+lnslab="${LNSLAB:-build/native/native/lnslab}"
+maps="${LNSLAB_MAPS:-../shared/maps}"
+out=maps/models
+mkdir -p "$out/logs"
+
+# map, unified agents, base strategy, size, ori agents
+rows=(
+  "empty-32-32 400 random-walk-prob 8 300"
+  "random-32-32-20 250 random-walk 8 150"
+  "warehouse-10-20-10-2-1 250 random-walk 16 100"
+  "ost003d 400 random-walk-prob 8 100"
+  "den520d 700 random-walk-prob 8 200"
+  "Paris_1_256 550 random-walk-prob 8 250"
+)
+wanted=("$@")
+for setting in unified ori; do
+  for row in "${rows[@]}"; do
+    read -r map agents base size ori_agents <<<"$row"
+    if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
+    if [ "$setting" = unified ]; then
+      name="$map-svm"
+      args=(--agents "$agents" --base "$base" --size "$size")
+    else
+      name="$map-ori-svm"
+      args=(--agents "$ori_agents" --setting ori)
+    fi
+    echo "$(date -u +%FT%TZ) training $name"
+    /usr/bin/time -f "$name: %e s wall, %U s user" nice -n 19 "$lnslab" train svm --map "$maps/$map.map" "${args[@]}" \
+      --out "$out/$name.json" --log "$out/logs/$name.csv" >"$out/logs/$name.txt" 2>&1 </dev/null
+    tail -n 1 "$out/logs/$name.txt"
+  done
+done
