@@ -50,10 +50,22 @@ public:
     void aggregate(std::span<const int> neighborhood, std::span<double> out);
 
 private:
+    double value(int agent, int feature) const {
+        return values_[static_cast<std::size_t>(agent) * kAgentFeatureCount + static_cast<std::size_t>(feature)];
+    }
+    void rank_extremes(int feature);
+    double others_extreme(int feature, bool highest) const;
+
     const Instance& instance_;
     std::vector<double> values_;              // agent-major, kAgentFeatureCount per agent
     std::array<double, kAgentFeatureCount> totals_{};
-    std::vector<int> ascending_;              // per feature, agents by (value, id): feature-major
+    // Per feature, the `extremes_` agents of lowest value and of highest value (ties: lower id
+    // first), in that order: the others' minimum and maximum are the first non-members there (a
+    // scan of every agent only when a neighborhood holds all of them).
+    int extremes_ = 0;
+    std::vector<int> lowest_;
+    std::vector<int> highest_;
+    bool fixed_ranked_ = false;               // the instance's fixed features are ranked
     std::vector<int> heat_;                   // per vertex
     std::vector<std::uint32_t> member_stamp_;  // per agent: == stamp_ when in the neighborhood
     std::uint32_t stamp_ = 0;
