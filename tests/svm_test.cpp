@@ -91,6 +91,54 @@ TEST(SvmFeatures, AggregatesOverTheNeighborhoodAndTheOthers) {
     EXPECT_EQ(at(1, 3, 4), 1);
 }
 
+TEST(SvmFeatures, AggregatesEqualABruteForceComputation) {
+    // Large neighborhoods too: one holding the 30 agents nearest their goals holds every agent of
+    // the lowest distances that the features keep at hand.
+    const testing::SolvedInstance f = testing::solved_random_instance(20, 10.0, 60, 9);
+    AgentFeatures features(f.instance);
+    features.compute(f.solution);
+    const int n = f.instance.agent_count();
+    std::vector<int> by_distance(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) by_distance[static_cast<std::size_t>(i)] = i;
+    std::stable_sort(by_distance.begin(), by_distance.end(),
+                     [&](int a, int b) { return f.instance.shortest_cost(a) < f.instance.shortest_cost(b); });
+    std::vector<std::vector<int>> neighborhoods = {std::vector<int>(by_distance.begin(), by_distance.begin() + 30),
+                                                   std::vector<int>(by_distance.begin(), by_distance.end() - 1)};
+    Rng rng(3);
+    for (int size : {1, 5, 17, 33}) {
+        std::vector<int> all(by_distance);
+        rng.shuffle(std::span<int>(all));
+        neighborhoods.emplace_back(all.begin(), all.begin() + size);
+    }
+    std::vector<double> out(kNeighborhoodFeatureCount);
+    for (const std::vector<int>& hood : neighborhoods) {
+        features.aggregate(hood, out);
+        std::vector<char> member(static_cast<std::size_t>(n), 0);
+        for (const int a : hood) member[static_cast<std::size_t>(a)] = 1;
+        for (int feature = 0; feature < kAgentFeatureCount; ++feature) {
+            for (int block = 0; block < 2; ++block) {
+                double low = std::numeric_limits<double>::infinity();
+                double high = -low;
+                double sum = 0.0;
+                int count = 0;
+                for (int a = 0; a < n; ++a) {
+                    if (member[static_cast<std::size_t>(a)] != (block == 0 ? 1 : 0)) continue;
+                    const double x = features.of(a)[static_cast<std::size_t>(feature)];
+                    low = std::min(low, x);
+                    high = std::max(high, x);
+                    sum += x;
+                    ++count;
+                }
+                const auto at = [&](int stat) { return out[static_cast<std::size_t>(block * 64 + stat * 16 + feature)]; };
+                EXPECT_EQ(at(0), low) << hood.size() << " " << block << " " << feature;
+                EXPECT_EQ(at(1), high) << hood.size() << " " << block << " " << feature;
+                EXPECT_NEAR(at(2), sum, 1e-9 * std::max(1.0, std::fabs(sum)));
+                EXPECT_NEAR(at(3), sum / count, 1e-9 * std::max(1.0, std::fabs(sum)));
+            }
+        }
+    }
+}
+
 TEST(SvmFeatures, NormalisesEachColumnOverTheCandidates) {
     std::vector<double> rows = {1, 5, -2,   //
                                 3, 5, -4,   //
