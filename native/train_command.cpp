@@ -245,12 +245,14 @@ int run_train_svm(const TrainSvmOptions& o) {
     RankingSvmTrainer trainer(kNeighborhoodFeatureCount);
     std::vector<double> best_weights(kWidth, 0.0);
     double best_rank = std::numeric_limits<double>::infinity();
+    double last_rank = 0.0;
     int best_iteration = 0;
     long long queries = 0;
     for (int it = 1; it <= o.iterations; ++it) {
-        char best_text_buffer[64] = "";
+        char best_text_buffer[80] = "";
         if (best_iteration > 0) {
-            std::snprintf(best_text_buffer, sizeof best_text_buffer, ", best rank %.2f at %d", best_rank, best_iteration);
+            std::snprintf(best_text_buffer, sizeof best_text_buffer, ", validation rank %.2f (best %.2f at %d)", last_rank,
+                          best_rank, best_iteration);
         }
         const std::string best_text = best_text_buffer;
         for (int i = 0; i < o.scenes; ++i) {
@@ -274,6 +276,7 @@ int run_train_svm(const TrainSvmOptions& o) {
             delay += scene.state->delay();
         }
         const double rank = average_rank(validation, weights);
+        last_rank = rank;
         if (rank < best_rank) {
             best_rank = rank;
             best_weights = weights;
