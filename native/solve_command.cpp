@@ -80,10 +80,12 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     o.given.assign(parameters.size(), 0);
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         const Parameter& p = parameters[i];
-        const std::string help = std::string(p.description) + "; " + describe_option_range(p.spec());
+        // A text setting (a model) is given as a file whose contents are the value.
+        const bool file = p.type == OptionType::kText;
+        const std::string help = std::string(p.description) + "; " + (file ? "a file" : describe_option_range(p.spec()));
         cmd.add_option("--" + std::string(p.name), o.settings[i], help)
             ->default_str(p.default_value)
-            ->type_name(std::string(option_type_name(p.type)))
+            ->type_name(file ? "FILE" : std::string(option_type_name(p.type)))
             ->group(help_group(p))
             ->each([&o, i](const std::string&) { o.given[i] = 1; });
     }

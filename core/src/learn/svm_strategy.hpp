@@ -19,8 +19,7 @@ namespace lnslab {
 /// The options of svm and ori-svm.
 inline constexpr OptionSpec kSvmOptions[] = {
     {kModelOption, OptionType::kText, "",
-     "SVM: the trained model (a JSON file from lnslab train svm; the command line reads --model F, "
-     "and finds maps/models/<map>-<strategy>.json by itself)"},
+     "SVM: the trained model, from lnslab train svm (the command line's default: maps/models/<map>-<strategy>.json)"},
     {"svm-candidates", OptionType::kInteger, "20", "SVM: candidate neighborhoods proposed and ranked per iteration", 1.0,
      1000.0},
 };
