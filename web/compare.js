@@ -199,7 +199,9 @@ export class CompareView {
     this.setStatus(`Computing the shared initial solution (${base.init}, seed ${base.seed})…`);
     const initial = new SolverClient();
     this.clients.push(initial);
-    const pathsText = await this.initialSolution(initial, instance, base);
+    // The initial solution does not depend on the strategy, but configure() checks it: use the
+    // first row's, with its model.
+    const pathsText = await this.initialSolution(initial, instance, { ...base, ...this.runs[0].row, ...this.runs[0].modelFields });
     initial.terminate();
     if (generation !== this.generation) return;
     if (pathsText === null) {

@@ -173,5 +173,15 @@ test('svm solves a benchmark map with its shipped model', async (t) => {
   assert.ok(await numberIn(page, '#iterations') > 0);
   assert.ok(await numberIn(page, '#delay') < await numberIn(page, '#initial-delay'));
   assert.match(await page.textContent('#neighborhood'), /^Iteration \d+: /);
+  // Compare it with the first registry strategy: each worker gets the model it needs.
+  await page.click('#tab-compare');
+  await page.selectOption('#compare-rows tbody tr:nth-child(1) select', 'svm');
+  await page.fill('#compare-budget', '1');
+  await page.click('#compare-run');
+  await page.waitForFunction(() => /^Done/.test(document.getElementById('compare-status').textContent), null, { timeout: 60000 });
+  const rows = await page.$$eval('#compare-results tbody tr', (trs) => trs.map((tr) => Array.from(tr.cells, (td) => td.textContent)));
+  assert.deepEqual(rows.map((r) => r[6]), ['done', 'done']);
+  assert.ok(rows.some((r) => /^\s*svm, pp$/.test(r[1])), rows.map((r) => r[1]).join('; '));
+  await page.click('#tab-solve');
   assert.deepEqual(browser.errors, []);
 });
