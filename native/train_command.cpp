@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "cpu_clock.hpp"
 #include "exit_codes.hpp"
 #include "file_io.hpp"
 #include "lnslab/init/initial_solver_registry.hpp"
@@ -144,16 +145,20 @@ CLI::App& add_train_command(CLI::App& app, TrainSvmOptions& o) {
         ->capture_default_str();
     svm.add_option("--c", o.c, "The SVM's regularisation constant C")->check(positive())->capture_default_str();
     svm.add_option("--init", o.init, "Initial solver of every scene")->capture_default_str();
-    svm.add_option("--init-time-limit", o.init_time_limit, "Seconds for each scene's initial solution")->check(positive())->capture_default_str();
-    svm.add_option("--run-time-cap", o.run_time_cap, "Seconds each labelling replan may take")->check(positive())->capture_default_str();
+    svm.add_option("--init-time-limit", o.init_time_limit, "CPU seconds for each scene's initial solution")->check(positive())->capture_default_str();
+    svm.add_option("--run-time-cap", o.run_time_cap, "CPU seconds each labelling replan may take")->check(positive())->capture_default_str();
     svm.add_option("--out", o.out_path, "Model file to write (JSON)")->required();
     svm.add_option("--log", o.log_path, "Write one CSV row per training iteration to this file");
     return train;
 }
 
 int run_train_svm(const TrainSvmOptions& o) {
+    // Wall time for the progress and the record; CPU time for the initial solvers' limits and the
+    // labelling replans' caps, so that a busy machine does not change what is learned.
     SteadyClock clock;
+    ProcessCpuClock cpu_clock;
     const double began = clock.now_seconds();
+    const double cpu_began = cpu_clock.now_seconds();
     if (find_initial_solver(o.init) == nullptr) return fail_train("unknown initial solver '" + o.init + "'");
     Result<std::string> map_text = read_text_file(o.map_path);
     if (!map_text.is_ok()) return fail_input(map_text.message());
@@ -196,7 +201,7 @@ int run_train_svm(const TrainSvmOptions& o) {
         Rng init_rng(Rng::derive_seed(scene->seed, 0));
         Solution initial;
         InitialSolveStats stats;
-        if (Status s = solve_initial(o.init, scene->instance, init_rng, Deadline(clock, o.init_time_limit), initial, stats);
+        if (Status s = solve_initial(o.init, scene->instance, init_rng, Deadline(cpu_clock, o.init_time_limit), initial, stats);
             !s.is_ok()) {
             std::fprintf(stderr, "lnslab: error: no initial solution for scene seed %llu: %s\n",
                          static_cast<unsigned long long>(scene->seed), s.message().c_str());
@@ -209,7 +214,7 @@ int run_train_svm(const TrainSvmOptions& o) {
         Result<CandidateProposer> proposer = CandidateProposer::create(scene->instance, source);
         if (!proposer.is_ok()) return fail_train(proposer.message());
         scene->proposer.emplace(std::move(proposer).value());
-        scene->evaluator = std::make_unique<CandidateEvaluator>(scene->instance, o.runs, o.run_time_cap, clock, scene->rng);
+        scene->evaluator = std::make_unique<CandidateEvaluator>(scene->instance, o.runs, o.run_time_cap, cpu_clock, scene->rng);
         scene->features = std::make_unique<AgentFeatures>(scene->instance);
         scenes.push_back(std::move(scene));
     }
@@ -315,10 +320,11 @@ int run_train_svm(const TrainSvmOptions& o) {
     t.c = o.c;
     t.seed = o.seed;
     t.seconds = clock.now_seconds() - began;
+    t.cpu_seconds = cpu_clock.now_seconds() - cpu_began;
     t.command = o.command;
     if (Status s = write_text_file(o.out_path, write_svm_model(model)); !s.is_ok()) return fail_input(s.message());
-    std::printf("wrote %s: validation rank %.3f (iteration %d of %d), %s\n", o.out_path.c_str(), t.validation_rank,
-                t.best_iteration, o.iterations, duration_text(t.seconds).c_str());
+    std::printf("wrote %s: validation rank %.3f (iteration %d of %d), %s (%.0f CPU seconds)\n", o.out_path.c_str(),
+                t.validation_rank, t.best_iteration, o.iterations, duration_text(t.seconds).c_str(), t.cpu_seconds);
     return kExitOk;
 }
 

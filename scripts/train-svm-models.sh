@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Trains the SVM-LNS models shipped in maps/models/, one after another at the lowest priority:
+# Trains the SVM-LNS models shipped in maps/models/, one after another at a low priority ($NICE, 10):
 # per benchmark map one for `--strategy svm` (the paper's unified setting: lnslab's best
 # rule-based strategy and size on the map, at its medium agent count) and one for
 # `--strategy ori-svm` (Huang et al.'s setting and agent counts). Each run writes
@@ -35,8 +35,9 @@ for setting in unified ori; do
       args=(--agents "$ori_agents" --setting ori)
     fi
     echo "$(date -u +%FT%TZ) training $name"
-    /usr/bin/time -f "$name: %e s wall, %U s user" nice -n 19 "$lnslab" train svm --map "$maps/$map.map" "${args[@]}" \
-      --out "$out/$name.json" --log "$out/logs/$name.csv" >"$out/logs/$name.txt" 2>&1 </dev/null
-    tail -n 1 "$out/logs/$name.txt"
+    # One failed model (e.g. no initial solution) does not stop the others.
+    /usr/bin/time -f "$name: %e s wall, %U s user" nice -n "${NICE:-10}" "$lnslab" train svm --map "$maps/$map.map" "${args[@]}" \
+      --out "$out/$name.json" --log "$out/logs/$name.csv" >"$out/logs/$name.txt" 2>&1 </dev/null || true
+    tail -n 2 "$out/logs/$name.txt"
   done
 done

@@ -2,6 +2,7 @@
 # Its learned strategies' tiny models are compiled in (the wasm build reads no files).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/check-svm.json LNSLAB_CHECK_SVM_MODEL)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/check-ori-svm.json LNSLAB_CHECK_ORI_SVM_MODEL)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/check-svm.json data/check-ori-svm.json)
 configure_file(check_models.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/check_models.hpp @ONLY)
 add_executable(lnslab_determinism_check determinism_check.cpp)
 target_include_directories(lnslab_determinism_check PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

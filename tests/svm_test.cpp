@@ -194,6 +194,7 @@ SvmModel model_with_weights(const Grid& grid) {
     m.weights[5] = -0.0;
     m.training.validation_rank = 6.25;
     m.training.seconds = 812.5;
+    m.training.cpu_seconds = 640.25;
     m.training.seed = 9007199254740991ULL;
     m.training.command = "lnslab train svm --map \"my map\".map";
     return m;
@@ -212,6 +213,7 @@ TEST(SvmModel, WritesAndReadsBackExactly) {
     EXPECT_EQ(t.source.strategies, std::vector<std::string>{"random-walk-prob"});
     EXPECT_EQ(t.source.min_size, 6);
     EXPECT_EQ(t.validation_rank, 6.25);
+    EXPECT_EQ(t.cpu_seconds, 640.25);
     EXPECT_EQ(t.seed, 9007199254740991ULL);
     EXPECT_EQ(t.command, m.training.command);
     EXPECT_TRUE(check_model_map(back.value(), h.instance.grid()).is_ok());

@@ -186,6 +186,7 @@ Result<SvmModel> parse_svm_model(std::string_view text) {
     m.c = t.real("c");
     m.seed = static_cast<std::uint64_t>(t.integer("seed", 0, kMaxWhole));
     m.seconds = t.real("seconds");
+    m.cpu_seconds = t.real("cpu_seconds");
     m.command = t.text("command");
     if (!t.ok()) return Status::error(t.error());
     if (model.setting == SvmSetting::kOri) {
@@ -232,6 +233,7 @@ std::string write_svm_model(const SvmModel& model) {
     out += "    \"c\": " + number_text(m.c) + ",\n";
     out += "    \"seed\": " + std::to_string(m.seed) + ",\n";
     out += "    \"seconds\": " + number_text(m.seconds) + ",\n";
+    out += "    \"cpu_seconds\": " + number_text(m.cpu_seconds) + ",\n";
     out += "    \"command\": " + json::quote(m.command) + "\n";
     out += "  }\n}\n";
     return out;

@@ -11,7 +11,8 @@
 ///                   "map_hash": 16 hex digits, "agents": N, "base_strategies": [names],
 ///                   "min_size": a, "max_size": b, "candidates": k, "runs": r, "scenes": s,
 ///                   "validation_scenes": v, "iterations": i, "best_iteration": j,
-///                   "validation_rank": x, "c": C, "seed": n, "seconds": t, "command": text}}
+///                   "validation_rank": x, "c": C, "seed": n, "seconds": t, "cpu_seconds": u,
+///                   "command": text}}
 /// Members not listed are ignored.
 
 #include <cstdint>
@@ -66,6 +67,7 @@ struct SvmTraining {
     double c = 0.0;             ///< the SVM's regularisation constant
     std::uint64_t seed = 0;
     double seconds = 0.0;       ///< training wall time
+    double cpu_seconds = 0.0;   ///< training CPU time
     std::string command;        ///< the command that trained it
 };
 
