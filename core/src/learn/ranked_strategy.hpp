@@ -34,8 +34,6 @@ public:
 
     /// The candidates of the last select(), in proposal order (for tests).
     const CandidateSet& candidates() const { return candidates_; }
-    /// Their indices best first (for tests).
-    const std::vector<int>& order() const { return order_; }
 
 protected:
     /// Writes a score per candidate of `candidates` (higher: tried earlier) into `scores`.

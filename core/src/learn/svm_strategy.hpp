@@ -34,9 +34,6 @@ public:
 
     SvmStrategy(const Instance& instance, SvmModel model, CandidateProposer proposer, const Clock* clock);
 
-    /// The model in use.
-    const SvmModel& model() const { return model_; }
-
 private:
     static Result<std::unique_ptr<NeighborhoodStrategy>> make(const StrategyContext& context, SvmSetting setting);
     void score(const SearchView& view, const CandidateSet& candidates, std::span<double> scores) override;
