@@ -32,6 +32,13 @@ add_library(lnslab_eval STATIC
 target_include_directories(lnslab_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lnslab_eval PUBLIC lnslab_core nlohmann_json::nlohmann_json SQLite::SQLite3 PRIVATE lnslab_warnings)
 
+find_package(dlib CONFIG REQUIRED)
+
+# The ranking SVM trainer (dlib), shared by `lnslab train svm` and the tests.
+add_library(lnslab_svm_trainer STATIC svm_trainer.cpp)
+target_link_libraries(lnslab_svm_trainer PRIVATE lnslab_warnings dlib::dlib)
+target_include_directories(lnslab_svm_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_executable(lnslab
   main.cpp
   iteration_log.cpp
@@ -41,7 +48,10 @@ add_executable(lnslab
   solve_command.cpp
   eval_command.cpp
   report_command.cpp
+  train_command.cpp
 )
-target_link_libraries(lnslab PRIVATE lnslab_eval lnslab_core lnslab_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Trained models shipped with the project, for learned strategies given no --model.
+target_link_libraries(lnslab PRIVATE lnslab_eval lnslab_core lnslab_svm_trainer lnslab_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(lnslab PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}"
+                                          LNSLAB_DEFAULT_MODELS="${CMAKE_SOURCE_DIR}/maps/models"
                                           LNSLAB_FIGURES_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/report_figures.py")

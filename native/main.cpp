@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <new>
+#include <string>
 
 #include "eval_command.hpp"
 #include "exit_codes.hpp"
 #include "gen_command.hpp"
 #include "report_command.hpp"
 #include "solve_command.hpp"
+#include "train_command.hpp"
 
 int main(int argc, char** argv) {
     using namespace lnslab::native;
@@ -23,6 +25,9 @@ int main(int argc, char** argv) {
     CLI::App& gen_cmd = add_gen_command(app, gen_map, gen_scenario);
     CLI::App& eval_cmd = add_eval_command(app, eval);
     CLI::App& report_cmd = add_report_command(app, report);
+    TrainSvmOptions train_svm;
+    for (int i = 0; i < argc; ++i) train_svm.command += (i == 0 ? "lnslab" : std::string(" ") + argv[i]);
+    CLI::App& train_cmd = add_train_command(app, train_svm);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -39,6 +44,7 @@ int main(int argc, char** argv) {
         if (solve_cmd.parsed()) return run_solve(solve);
         if (eval_cmd.parsed()) return run_eval(eval);
         if (report_cmd.parsed()) return run_report(report);
+        if (train_cmd.parsed()) return run_train_svm(train_svm);
         if (gen_cmd.parsed()) {
             if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);
             return run_gen_scenario(gen_scenario);

@@ -13,6 +13,7 @@
 #include "lnslab/lns/session.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lnslab/replan/replanner_registry.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -53,6 +54,7 @@ int main() {
                         config.initial_solver = std::string(init.name);
                         config.initial_time_limit = 2.0;
                         config.lns.strategy = std::string(strategy.name);
+                        config.lns.options = testing::strategy_options(strategy, instance);
                         config.lns.replanner = std::string(replan.name);
                         config.lns.acceptance = accept;
                         config.lns.neighborhood_size = 1 + runs % 8;

@@ -10,6 +10,7 @@ import { clearError, showError } from './error_banner.js';
 import { InstancePanel } from './instance_panel.js';
 import { loadManifest } from './instances.js';
 import { ResultsView } from './results.js';
+import { ModelStore } from './models.js';
 import { SearchPhase } from './search_phase.js';
 import { copyText, curveCsv, decodeHash, download, encodeHash, nativeCommand } from './share.js';
 import { SolveView } from './solve_view.js';
@@ -29,6 +30,7 @@ const app = {
 };
 let solverControls = null;  // made once the worker has sent the catalogue
 let compareView = null;
+const models = new ModelStore();
 
 const solveView = new SolveView({ onDropFiles: (files) => instancePanel.openFiles(files) });
 const instancePanel = new InstancePanel({ onLoad: loadInstance, onPaths: openPaths, loadedTexts: () => app.texts });
@@ -123,6 +125,7 @@ async function loadInstance() {
   solveView.setInstance(loaded.instance);
   app.phase = SearchPhase.LOADED;
   setStatus('Ready: press Start.');
+  solverControls?.showModel();
   updateButtons();
   updateShare();
 }
@@ -163,7 +166,13 @@ async function ensureStarted() {
   if (app.phase !== SearchPhase.LOADED) return false;
   clearError();
   const settings = solverControls.settings();
-  const configured = await app.client.request('configure', { config: solverControls.sessionConfig(settings) });
+  const modelFields = await solverControls.modelConfig(settings.strategy);
+  if (!modelFields) {
+    showError(models.missing(settings.strategy, instancePanel.map));
+    return false;
+  }
+  const config = { ...solverControls.sessionConfig(settings), ...modelFields };
+  const configured = await app.client.request('configure', { config });
   if (!configured.ok) {
     showError(`Bad solver settings: ${configured.message}`);
     return false;
@@ -321,11 +330,14 @@ async function main() {
     return;
   }
   const catalogue = new Catalogue(hello);
-  solverControls = new SolverControls(catalogue, { onChange: settingsChanged });
+  models.setManifest(manifest);
+  solverControls = new SolverControls(catalogue, { onChange: settingsChanged, models, currentMap: () => instancePanel.map });
   compareView = new CompareView({
     catalogue,
     getInstance: () => (app.texts && app.instance ? { ...app.texts, agents: instancePanel.agents() } : null),
     getBaseConfig: () => solverControls.sessionConfig(),
+    getModelConfig: async (strategy) => solverControls.modelConfig(strategy),
+    describeMissingModel: (strategy) => models.missing(strategy, instancePanel.map),
     onChange: updateShare,
     showError,
   });

@@ -12,6 +12,7 @@
 #include "lnslab/lns/session.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lnslab/replan/replanner_registry.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -64,7 +65,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     config.seed = in.next();
     config.initial_solver = std::string(in.pick(initial_solver_registry()).name);
     config.initial_time_limit = 0.05;
-    config.lns.strategy = std::string(in.pick(strategy_registry()).name);
+    const StrategyEntry& strategy = in.pick(strategy_registry());
+    config.lns.strategy = std::string(strategy.name);
+    config.lns.options = testing::strategy_options(strategy, *session.instance());
     config.lns.replanner = std::string(in.pick(replanner_registry()).name);
     config.lns.acceptance = in.next() % 2 == 0 ? Acceptance::kStrict : Acceptance::kNonWorsening;
     config.lns.neighborhood_size = 1 + in.next() % 8;

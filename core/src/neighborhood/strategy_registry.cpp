@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "base/name_table.hpp"
+#include "learn/svm_strategy.hpp"
 #include "neighborhood/adaptive.hpp"
 #include "neighborhood/address.hpp"
 #include "neighborhood/bandit.hpp"
@@ -52,6 +53,10 @@ const StrategyEntry kStrategies[] = {
      TackleStrategy::kOptions, construct<TackleStrategy>},
     {"contextual", "lnslab's contextual bandit: Thompson sampling of (heuristic, size) pairs by a linear model of the search",
      ContextualStrategy::kOptions, construct<ContextualStrategy>, true},
+    {"svm", "SVM-LNS (Huang et al. 2022): a trained linear model ranks 20 candidates of its base strategy and size",
+     kSvmOptions, SvmStrategy::make_unified, true, true},
+    {"ori-svm", "SVM-LNS in Huang et al.'s setting: ranks candidates of random-walk or intersection, sizes 5-16",
+     kSvmOptions, SvmStrategy::make_ori, true, true},
 };
 
 }  // namespace
@@ -61,11 +66,11 @@ std::span<const StrategyEntry> strategy_registry() { return kStrategies; }
 const StrategyEntry* find_strategy(std::string_view name) { return find_named<StrategyEntry>(kStrategies, name); }
 
 Result<std::unique_ptr<NeighborhoodStrategy>> make_strategy(std::string_view name, const Instance& instance,
-                                                            const OptionValues& values) {
+                                                            const OptionValues& values, const Clock* clock) {
     const StrategyEntry* entry = find_strategy(name);
     if (entry == nullptr) return Status::error("unknown strategy '" + text::printable_excerpt(name) + "'");
     const OptionReader reader(entry->options, values);
-    return entry->make(StrategyContext{instance, reader});
+    return entry->make(StrategyContext{instance, reader, clock});
 }
 
 }  // namespace lnslab
