@@ -177,7 +177,7 @@ TEST(JsonReader, ReadsValuesAndReportsWhereItFails) {
     Result<json::Value> v = json::parse(" {\"a\": [1, -2.5e3, true, null], \"b\": \"x\\u00e9\\n\", \"a\": 2} ");
     ASSERT_TRUE(v.is_ok()) << v.message();
     EXPECT_EQ(v.value().find("a")->number, 2);  // the last of repeated members
-    EXPECT_EQ(v.value().members[0].second.items[1].number, -2500);
+    EXPECT_EQ(v.value().members[0].value.items[1].number, -2500);
     EXPECT_EQ(v.value().find("b")->text, "x\xc3\xa9\n");
     EXPECT_EQ(json::parse("{\"a\": 1,\n \"b\" 2}").message(), "line 2, column 6: expected ':' after a member name");
     EXPECT_EQ(json::parse("[1, 2").message(), "line 1, column 6: expected ',' or ']' in an array");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "io/text_lines.hpp"
 
@@ -94,7 +95,7 @@ private:
             skip_space();
             Value value;
             if (!parse_value(value, depth + 1)) return false;
-            out.members.emplace_back(std::move(key), std::move(value));
+            out.members.push_back({std::move(key), std::move(value)});
             skip_space();
             if (peek() == ',') {
                 ++pos_;

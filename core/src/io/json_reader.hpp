@@ -4,12 +4,13 @@
 
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "lnslab/base/status.hpp"
 
 namespace lnslab::json {
+
+struct Member;
 
 /// One JSON value.
 struct Value {
@@ -20,12 +21,18 @@ struct Value {
     double number = 0.0;
     std::string text;                                  ///< a string's contents (UTF-8)
     std::vector<Value> items;                          ///< an array's elements
-    std::vector<std::pair<std::string, Value>> members;  ///< an object's members, in file order
+    std::vector<Member> members;                       ///< an object's members, in file order
 
     /// The member named `key` of an object (the last one if repeated), or null.
     const Value* find(std::string_view key) const;
     /// True for a number that is a whole number within ±2^53.
     bool is_integer() const;
+};
+
+/// One member of an object (a named struct, not std::pair: a pair cannot hold the incomplete Value).
+struct Member {
+    std::string key;
+    Value value;
 };
 
 /// Parses `text` as one JSON value (surrounding whitespace allowed). Fails with "line L, column

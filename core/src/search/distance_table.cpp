@@ -117,7 +117,8 @@ struct DistanceRow::State {
         } else {
             // Chunks come in slabs: fewer allocations, and no per-chunk allocator overhead.
             if (slab_used == kChunksPerSlab) {
-                pool.push_back(std::make_unique_for_overwrite<Cell[]>(kChunksPerSlab * chunk_cells));
+                // Uninitialised like make_unique_for_overwrite (missing from Emscripten 3.1.6's libc++).
+                pool.push_back(std::unique_ptr<Cell[]>(new Cell[kChunksPerSlab * chunk_cells]));
                 slab_used = 0;
             }
             chunk = pool.back().get() + slab_used++ * chunk_cells;
