@@ -29,7 +29,7 @@ measure() {
   local label="$1" binary="$2"
   shift 2
   /usr/bin/time -f "%e %M" -o "$work/time" "$binary" "$@" >"$work/out" 2>&1 || true
-  read -r seconds kb <"$work/time"
+  read -r seconds kb < <(tail -n 1 "$work/time")
   printf '%-34s %8.2f s %8.0f MiB  %s\n' "$label" "$seconds" "$((kb / 1024))" \
     "$(grep -m1 -E "^${LINE:-initial}|error" "$work/out" | cut -c1-90)"
 }
