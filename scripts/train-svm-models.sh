@@ -6,6 +6,7 @@
 # maps/models/<map>-<strategy>.json, its per-iteration CSV and its console output to
 # maps/models/logs/. Needs the MovingAI maps ($LNSLAB_MAPS, default ../shared/maps).
 #   scripts/train-svm-models.sh [map ...]     (default: all six)
+# A model already in maps/models/ is kept; FORCE=1 trains it again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 lnslab="${LNSLAB:-build/native/native/lnslab}"
@@ -34,6 +35,7 @@ for setting in unified ori; do
       name="$map-ori-svm"
       args=(--agents "$ori_agents" --setting ori)
     fi
+    if [ -f "$out/$name.json" ] && [ "${FORCE:-0}" != 1 ]; then echo "$name: kept"; continue; fi
     echo "$(date -u +%FT%TZ) training $name"
     # One failed model (e.g. no initial solution) does not stop the others.
     /usr/bin/time -f "$name: %e s wall, %U s user" nice -n "${NICE:-10}" "$lnslab" train svm --map "$maps/$map.map" "${args[@]}" \
