@@ -15,19 +15,6 @@
 #include "lnslab/replan/replanner_registry.hpp"
 #include "test_support.hpp"
 
-namespace {
-
-// Advances a little at every read, so the initial solvers' time limits end their searches.
-class TickingClock final : public lnslab::Clock {
-public:
-    double now_seconds() const override { return now_ += 1e-4; }
-
-private:
-    mutable double now_ = 0.0;
-};
-
-}  // namespace
-
 int main() {
     using namespace lnslab;
     int runs = 0;
@@ -46,7 +33,7 @@ int main() {
                 for (const StrategyEntry& strategy : strategy_registry()) {
                     for (const Acceptance accept : {Acceptance::kStrict, Acceptance::kNonWorsening}) {
                         ++runs;
-                        TickingClock clock;
+                        testing::SteppingClock clock(1e-4);  // time limits end every run
                         Session session(clock);
                         session.load(instance);
                         SessionConfig config;

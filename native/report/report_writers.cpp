@@ -63,12 +63,18 @@ std::string csv_number(double x) {
     return text;
 }
 
-void markdown_tables(std::ostringstream& md, const Report& r, const TableSpec& t) {
-    md << "## Final delay and AUC (×10⁴): " << table_title(t) << "\n\n| Method |";
-    for (const int i : t.settings) md << " " << column_name(r.settings[i]) << " delay | AUC |";
+// The head of a table with two columns per setting: "| Method | <setting> first | second |...".
+void two_column_head(std::ostringstream& md, const Report& r, const TableSpec& t, const char* first, const char* second) {
+    md << "| Method |";
+    for (const int i : t.settings) md << " " << column_name(r.settings[i]) << " " << first << " | " << second << " |";
     md << "\n|---|";
     for (std::size_t i = 0; i < t.settings.size(); ++i) md << "---:|---:|";
     md << "\n";
+}
+
+void markdown_tables(std::ostringstream& md, const Report& r, const TableSpec& t) {
+    md << "## Final delay and AUC (×10⁴): " << table_title(t) << "\n\n";
+    two_column_head(md, r, t, "delay", "AUC");
     for (const std::string& method : t.methods) {
         md << "| " << method << " |";
         for (const int i : t.settings) {
@@ -101,11 +107,8 @@ void markdown_tables(std::ostringstream& md, const Report& r, const TableSpec& t
         for (const MethodResult& m : r.settings[i].methods) several_sizes |= m.best.size != m.worst.size;
     }
     if (several_sizes) {
-        md << "\nFinal delay at the best and the worst neighborhood size:\n\n| Method |";
-        for (const int i : t.settings) md << " " << column_name(r.settings[i]) << " best | worst |";
-        md << "\n|---|";
-        for (std::size_t i = 0; i < t.settings.size(); ++i) md << "---:|---:|";
-        md << "\n";
+        md << "\nFinal delay at the best and the worst neighborhood size:\n\n";
+        two_column_head(md, r, t, "best", "worst");
         for (const std::string& method : t.methods) {
             md << "| " << method << " |";
             for (const int i : t.settings) {

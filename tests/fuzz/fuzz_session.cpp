@@ -16,15 +16,6 @@
 
 namespace {
 
-// A clock that advances a little at every read, so time limits end every run.
-class TickingClock final : public lnslab::Clock {
-public:
-    double now_seconds() const override { return now_ += 1e-4; }
-
-private:
-    mutable double now_ = 0.0;
-};
-
 class Bytes {
 public:
     Bytes(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
@@ -58,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Result<Instance> instance = Instance::create(std::move(grid), std::move(agents));
     if (!instance.is_ok()) return 0;  // unusable draws are refused with a message, fine
 
-    TickingClock clock;
+    testing::SteppingClock clock(1e-4);  // time limits end every run
     Session session(clock);
     session.load(std::move(instance).value());
     SessionConfig config;
