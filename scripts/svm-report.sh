@@ -5,17 +5,16 @@
 #              paper's reproduced / reported ranks
 #   overhead   proposition and prediction shares of the core time of --strategy svm at the
 #              highest agent counts (scenarios 1..SCENARIOS), beside the paper's SVM row
-#   compare    svm, ori-svm, random-walk-prob (M = 8) and svm's own base strategy and size, at the
-#              medium agent counts, LNS2 initial solutions, scenarios 1..SCENARIOS: mean final
-#              delay and AUC, beside the paper's 60 s SVM row
+#   (the 60 s comparison of svm, ori-svm and random-walk-prob is an evaluation plan:
+#    lnslab eval bench/plans/svm-60s-medium.json, then lnslab report)
 #   iterations delay against neighborhoods replanned, svm against its base strategy from the same
 #              initial solution (random-1, medium agent counts; the paper's finding 3): CSV and a
 #              figure per map. Every replanned candidate counts, as the published pipeline counts
 #              them as iterations, so both runs get the same number of replans.
-# `overhead` and `compare` are timed (SECONDS_PER_RUN core seconds per run, one run at a time):
-# run them on a quiet machine. Results go to $OUT (default build/svm-report): one markdown file per
+# `overhead` is timed (SECONDS_PER_RUN core seconds per run, one run at a time):
+# run it on a quiet machine. Results go to $OUT (default build/svm-report): one markdown file per
 # part and the raw JSON, CSV and PNG files.
-#   scripts/svm-report.sh [part ...]          (default: all four)
+#   scripts/svm-report.sh [part ...]          (default: all three)
 # Environment: LNSLAB (build/native/native/lnslab), LNSLAB_MAPS (../shared/maps),
 # SECONDS_PER_RUN (60), SCENARIOS (5), ITERATIONS (svm iterations of the `iterations` part, 1000),
 # MAPS (the maps to run, default the six).
@@ -28,7 +27,7 @@ seconds="${SECONDS_PER_RUN:-60}"
 scenarios="${SCENARIOS:-5}"
 iterations="${ITERATIONS:-1000}"
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(ranks overhead compare iterations)
+[ ${#parts[@]} -gt 0 ] || parts=(ranks overhead iterations)
 mkdir -p "$out/runs"
 
 # map, medium agents, highest agents (the paper's evaluation counts)
@@ -103,48 +102,6 @@ open(f"{out}/overhead.md", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 EOF
       ;;
-    compare)
-      for row in "${rows[@]}"; do
-        read -r map medium highest <<<"$row"
-        selected "$map" || continue
-        base=$(/usr/bin/python3 -c 'import json,sys; t=json.load(open(sys.argv[1]))["training"]; print(t["base_strategies"][0], t["min_size"])' \
-          "maps/models/$map-svm.json")
-        read -r base_strategy base_size <<<"$base"
-        for s in $(seq 1 "$scenarios"); do
-          solve "$out/runs/compare-$map-$s-svm.json" "$map" "$s" "$medium" --strategy svm --time-limit "$seconds"
-          solve "$out/runs/compare-$map-$s-ori-svm.json" "$map" "$s" "$medium" --strategy ori-svm --time-limit "$seconds"
-          solve "$out/runs/compare-$map-$s-random-walk-prob-8.json" "$map" "$s" "$medium" --strategy random-walk-prob \
-            --neighborhood-size 8 --time-limit "$seconds"
-          if [ "$base_strategy/$base_size" != random-walk-prob/8 ]; then
-            solve "$out/runs/compare-$map-$s-$base_strategy-$base_size.json" "$map" "$s" "$medium" --strategy "$base_strategy" \
-              --neighborhood-size "$base_size" --time-limit "$seconds"
-          fi
-        done
-      done
-      /usr/bin/python3 - "$out" "$seconds" <<'EOF'
-import glob, json, re, sys
-from collections import defaultdict
-out, seconds = sys.argv[1], sys.argv[2]
-paper = {"empty-32-32": "2584.0", "random-32-32-20": "1990.0", "warehouse-10-20-10-2-1": "600.5",
-         "ost003d": "4096.8", "den520d": "3562.8", "Paris_1_256": "243.5"}
-lines = [f"| map/agents | configuration | runs | mean final delay | mean AUC/1e4 | iterations/s | paper SVM ({seconds} s) |",
-         "|---|---|---|---|---|---|---|"]
-for map, ref in paper.items():
-    groups = defaultdict(list)
-    for f in sorted(glob.glob(f"{out}/runs/compare-{map}-*.json")):
-        config = re.match(rf".*/compare-{re.escape(map)}-\d+-(.+)\.json$", f).group(1)
-        r = json.load(open(f))
-        if r.get("final") and r.get("iterations") is not None: groups[config].append(r)
-    for config in sorted(groups, key=lambda c: (c not in ("svm", "ori-svm"), c)):
-        runs = groups[config]
-        mean = lambda f: sum(f(r) for r in runs) / len(runs)
-        lines.append(f"| {map}/{runs[0]['agents']} | {config} | {len(runs)} | {mean(lambda r: r['final']['delay']):.1f} | "
-                     f"{mean(lambda r: r['auc_1e4']):.2f} | {mean(lambda r: r['iterations_per_second']):.0f} | "
-                     f"{ref if config == 'svm' else ''} |")
-open(f"{out}/compare.md", "w").write("\n".join(lines) + "\n")
-print("\n".join(lines))
-EOF
-      ;;
     iterations)
       for row in "${rows[@]}"; do
         read -r map medium highest <<<"$row"
@@ -195,6 +152,6 @@ print(line)
 EOF
       done
       ;;
-    *) echo "unknown part '$part' (ranks, overhead, compare, iterations)" >&2; exit 2 ;;
+    *) echo "unknown part '$part' (ranks, overhead, iterations)" >&2; exit 2 ;;
   esac
 done
