@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "replan/prioritized_replanner.hpp"
+#include "search/loaded_solution.hpp"
 
 namespace lnslab {
 
@@ -30,13 +31,7 @@ SearchState::SearchState(const Instance& instance, Solution solution)
       solution_(std::move(solution)),
       table_(instance.grid().cell_count()),
       delays_(static_cast<std::size_t>(instance.agent_count())) {
-    for (int i = 0; i < instance.agent_count(); ++i) {
-        Path& p = solution_[static_cast<std::size_t>(i)];
-        trim_trailing_waits(p);
-        table_.insert(i, p);
-        delays_[static_cast<std::size_t>(i)] = path_cost(p) - instance.shortest_cost(i);
-    }
-    sum_of_costs_ = lnslab::sum_of_costs(solution_);
+    sum_of_costs_ = load_solution(instance, solution_, table_, delays_);
 }
 
 void SearchState::replace(std::span<const int> agents, std::span<const Path> paths) {

@@ -9,6 +9,7 @@
 #include "lnslab/replan/replanner_registry.hpp"
 #include "base/name_table.hpp"
 #include "io/text_lines.hpp"
+#include "search/loaded_solution.hpp"
 
 namespace lnslab {
 
@@ -83,13 +84,7 @@ Lns::Lns(const Instance& instance, Solution initial, const LnsOptions& options, 
       table_(instance.grid().cell_count()),
       solution_(std::move(initial)),
       delays_(static_cast<std::size_t>(instance.agent_count())) {
-    for (int i = 0; i < instance.agent_count(); ++i) {
-        Path& p = solution_[static_cast<std::size_t>(i)];
-        trim_trailing_waits(p);
-        table_.insert(i, p);
-        delays_[static_cast<std::size_t>(i)] = path_cost(p) - instance.shortest_cost(i);
-    }
-    sum_of_costs_ = lnslab::sum_of_costs(solution_);
+    sum_of_costs_ = load_solution(instance, solution_, table_, delays_);
     last_.old_sum_of_costs = last_.new_sum_of_costs = sum_of_costs_;
     wall_start_ = clock.now_seconds();
     curve_.push_back({0.0, 0.0, 0, delay()});
