@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "lnslab/base/rng.hpp"
 #include "lnslab/search/path.hpp"
 #include "lnslab/search/path_table.hpp"
 
@@ -126,6 +132,87 @@ TEST(PathTable, ManyInsertsAndRemovesKeepTheIndexConsistent) {
         }
     }
     EXPECT_EQ(table.entry_count(), 100u * 40u);
+}
+
+// Long, overlapping visit lists (they move out of the slot and back, and use sampled times)
+// against a brute-force model of who is where, after every insert and remove.
+TEST(PathTable, BusyVerticesMatchABruteForceModel) {
+    constexpr int kBusy = 5;        // vertices 0..4 carry every path
+    constexpr int kAgents = 40;     // agent a parks at vertex 100 + a
+    constexpr int kHorizon = 90;
+    Rng rng(7);
+    std::vector<Path> paths(kAgents);
+    for (int a = 0; a < kAgents; ++a) {
+        const int length = rng.between(1, 70);
+        for (int t = 0; t < length; ++t) paths[static_cast<std::size_t>(a)].push_back(rng.between(0, kBusy - 1));
+        paths[static_cast<std::size_t>(a)].push_back(100 + a);
+    }
+    PathTable table(200);
+    std::vector<bool> stored(kAgents, false);
+    std::size_t moving_steps = 0;
+    for (int step = 0; step < 400; ++step) {
+        const int a = rng.between(0, kAgents - 1);
+        const Path& p = paths[static_cast<std::size_t>(a)];
+        if (stored[static_cast<std::size_t>(a)]) {
+            table.remove(a, p);
+            moving_steps -= p.size() - 1;
+        } else {
+            table.insert(a, p);
+            moving_steps += p.size() - 1;
+        }
+        stored[static_cast<std::size_t>(a)] = !stored[static_cast<std::size_t>(a)];
+        ASSERT_EQ(table.entry_count(), moving_steps);
+        // at[v][t]: the agents on the move at busy vertex v at time t.
+        std::map<std::pair<int, int>, std::set<int>> at;
+        for (int b = 0; b < kAgents; ++b) {
+            if (!stored[static_cast<std::size_t>(b)]) continue;
+            const Path& q = paths[static_cast<std::size_t>(b)];
+            for (std::size_t t = 0; t + 1 < q.size(); ++t) at[{q[t], static_cast<int>(t)}].insert(b);
+        }
+        auto present = [&](int v, int t) -> const std::set<int>& {
+            static const std::set<int> kNobody;
+            const auto it = at.find({v, t});
+            return it == at.end() ? kNobody : it->second;
+        };
+        for (int v = 0; v < kBusy; ++v) {
+            int last_visit = -1;
+            for (int t = 0; t < kHorizon; ++t) {
+                const std::set<int>& here = present(v, t);
+                if (!here.empty()) last_visit = t;
+                const int occupant = table.occupant(v, t);
+                ASSERT_EQ(occupant == kNoAgent, here.empty()) << v << " " << t;
+                if (occupant != kNoAgent) {
+                    ASSERT_TRUE(here.count(occupant)) << v << " " << t;
+                }
+            }
+            ASSERT_EQ(table.last_visit(v), last_visit);
+            for (int t = 0; t < kHorizon; ++t) {
+                FreeSpan span{};
+                ASSERT_TRUE(table.next_free_span(v, t, span));  // busy vertices have no parking
+                int first = t;
+                while (!present(v, first).empty()) ++first;
+                int last = first;
+                while (last < kHorizon && present(v, last + 1).empty()) ++last;
+                ASSERT_EQ(span.first, first) << v << " " << t;
+                ASSERT_EQ(span.last, last >= kHorizon ? kForever : last) << v << " " << t;
+                const std::set<int>& before = present(v, first - 1);
+                ASSERT_TRUE(before.empty() ? span.agent_before == kNoAgent : before.count(span.agent_before) == 1);
+                if (span.last != kForever) {
+                    ASSERT_TRUE(present(v, span.last + 1).count(span.agent_after) == 1);
+                    FreeSpan following = span;
+                    FreeSpan fresh{};
+                    ASSERT_TRUE(table.following_free_span(v, following));
+                    ASSERT_TRUE(table.next_free_span(v, span.last + 1, fresh));
+                    ASSERT_EQ(following.first, fresh.first);
+                    ASSERT_EQ(following.last, fresh.last);
+                } else {
+                    ASSERT_EQ(span.agent_after, kNoAgent);
+                    FreeSpan following = span;
+                    ASSERT_FALSE(table.following_free_span(v, following));
+                }
+            }
+        }
+    }
 }
 
 }  // namespace

@@ -8,8 +8,7 @@ namespace lnslab {
 Grid::Grid(int width, int height, std::vector<std::uint8_t> cells)
     : width_(width), height_(height), passable_(std::move(cells)) {
     const auto count = static_cast<std::size_t>(cell_count());
-    neighbors_.assign(count * 4, kNoVertex);
-    neighbor_free_index_.assign(count * 4, 0);
+    adjacency_.assign(count, Adjacency{});
     degree_.assign(count, 0);
     mask_.assign(count, 0);
     free_index_.assign(count, 0);
@@ -41,8 +40,9 @@ Grid::Grid(int width, int height, std::vector<std::uint8_t> cells)
             const int nc = c + kColumnStep[k];
             if (contains(nr, nc) && passable(vertex(nr, nc))) {
                 mask_[static_cast<std::size_t>(v)] |= static_cast<std::uint8_t>(1 << k);
-                neighbor_free_index_[static_cast<std::size_t>(v) * 4 + found] = free_index(vertex(nr, nc));
-                neighbors_[static_cast<std::size_t>(v) * 4 + found++] = vertex(nr, nc);
+                Adjacency& adjacency = adjacency_[static_cast<std::size_t>(v)];
+                adjacency.free_index[found] = free_index(vertex(nr, nc));
+                adjacency.vertex[found++] = vertex(nr, nc);
             }
         }
         degree_[static_cast<std::size_t>(v)] = found;

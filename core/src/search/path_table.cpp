@@ -6,29 +6,84 @@
 namespace lnslab {
 
 PathTable::PathTable(int cell_count)
-    : visits_(static_cast<std::size_t>(cell_count)),
-      parked_from_(static_cast<std::size_t>(cell_count), kForever),
-      parked_agent_(static_cast<std::size_t>(cell_count), kNoAgent) {}
+    : pages_((static_cast<std::size_t>(cell_count) + kPageSize - 1) >> kPageShift), cell_count_(cell_count) {}
+
+PathTable::Slot& PathTable::writable_slot(int v) {
+    std::vector<Slot>& page = pages_[static_cast<std::size_t>(v) >> kPageShift];
+    if (page.empty()) page.resize(kPageSize);
+    return page[static_cast<std::size_t>(v) & (kPageSize - 1)];
+}
+
+void PathTable::insert_visit(Slot& s, Visit visit) {
+    if (s.count == kInlineVisits) {  // the list outgrows the slot: move it to an overflow list
+        if (free_overflow_.empty()) {
+            free_overflow_.push_back(static_cast<std::int32_t>(overflow_.size()));
+            overflow_.emplace_back();
+        }
+        s.overflow = free_overflow_.back();
+        free_overflow_.pop_back();
+        overflow_[static_cast<std::size_t>(s.overflow)].assign(s.inline_visits, s.inline_visits + kInlineVisits);
+    }
+    Visit* list = s.count < kInlineVisits ? s.inline_visits : nullptr;
+    std::vector<Visit>* long_list = list == nullptr ? &overflow_[static_cast<std::size_t>(s.overflow)] : nullptr;
+    if (long_list != nullptr) list = long_list->data();
+    // Paths mostly arrive in time order per vertex, so the insertion point is usually the end.
+    Visit* end = list + s.count;
+    Visit* at = end;
+    if (s.count > 0 && end[-1].time > visit.time) {
+        at = std::upper_bound(list, end, visit.time, [](int value, const Visit& v) { return value < v.time; });
+    }
+    const auto position = at - list;
+    if (long_list != nullptr) {
+        long_list->insert(long_list->begin() + position, visit);
+    } else {
+        std::copy_backward(list + position, list + s.count, list + s.count + 1);
+        list[position] = visit;
+    }
+    ++s.count;
+    if (long_list != nullptr) refresh_sample_times(s, static_cast<int>(position), s.count - 1);
+}
+
+void PathTable::refresh_sample_times(Slot& s, int changed_from, int old_count) {
+    const Visit* list = overflow_[static_cast<std::size_t>(s.overflow)].data();
+    const int stride = sample_stride(s.count);
+    // Samples before the changed position still hold unless the stride changed (or the list has
+    // just moved out of the slot, where the samples are new).
+    const bool kept = old_count > kInlineVisits && stride == sample_stride(old_count);
+    const int first = kept ? (changed_from + stride - 1) / stride : 0;
+    for (int i = first; i < kSampleTimes; ++i) s.sample_times[i] = i * stride < s.count ? list[i * stride].time : kForever;
+}
+
+void PathTable::erase_visit(Slot& s, int position) {
+    if (s.count <= kInlineVisits) {
+        std::copy(s.inline_visits + position + 1, s.inline_visits + s.count, s.inline_visits + position);
+        --s.count;
+        return;
+    }
+    std::vector<Visit>& list = overflow_[static_cast<std::size_t>(s.overflow)];
+    list.erase(list.begin() + position);
+    if (--s.count == kInlineVisits) {  // short again: back into the slot
+        std::copy(list.begin(), list.end(), s.inline_visits);
+        list.clear();
+        free_overflow_.push_back(s.overflow);
+        s.overflow = -1;
+    } else {
+        refresh_sample_times(s, position, s.count + 1);
+    }
+}
 
 void PathTable::insert(int agent, std::span<const std::int32_t> path) {
     if (path.empty()) return;
     const std::size_t last = path.size() - 1;
+    moving_steps_ += last;
     for (std::size_t t = 0; t < last; ++t) {
         const int time = static_cast<int>(t);
-        auto& list = visits_[static_cast<std::size_t>(path[t])];
-        // Paths mostly arrive in time order per vertex, so the insertion point is usually the end.
-        auto at = list.end();
-        if (!list.empty() && list.back().time > time) {
-            at = std::upper_bound(list.begin(), list.end(), time,
-                                  [](int value, const Visit& visit) { return value < visit.time; });
-        }
-        list.insert(at, Visit{time, agent});
-        index_.insert(path[t], time, agent);
+        insert_visit(writable_slot(path[t]), Visit{time, agent});
     }
-    const auto goal = static_cast<std::size_t>(path[last]);
-    assert(parked_agent_[goal] == kNoAgent);
-    parked_from_[goal] = static_cast<int>(last);
-    parked_agent_[goal] = agent;
+    Slot& goal = writable_slot(path[last]);
+    assert(goal.parked_agent == kNoAgent);
+    goal.parked_from = static_cast<int>(last);
+    goal.parked_agent = agent;
 }
 
 void PathTable::remove(int agent, std::span<const std::int32_t> path) {
@@ -36,62 +91,30 @@ void PathTable::remove(int agent, std::span<const std::int32_t> path) {
     const std::size_t last = path.size() - 1;
     for (std::size_t t = 0; t < last; ++t) {
         const int time = static_cast<int>(t);
-        auto& list = visits_[static_cast<std::size_t>(path[t])];
-        auto it = std::lower_bound(list.begin(), list.end(), time,
-                                   [](const Visit& visit, int value) { return visit.time < value; });
-        const auto first_at_time = it;
-        while (it != list.end() && it->time == time && it->agent != agent) ++it;
-        assert(it != list.end() && it->time == time);
-        // With overlapping paths another agent may share this step: the index must name it.
-        int sharer = kNoAgent;
-        if (it != first_at_time) {
-            sharer = first_at_time->agent;
-        } else if (it != list.end() && std::next(it) != list.end() && std::next(it)->time == time) {
-            sharer = std::next(it)->agent;
+        Slot& s = writable_slot(path[t]);
+        const Visit* list = visits(s);
+        const Visit* end = list + s.count;
+        const Visit* it = std::lower_bound(list, end, time, [](const Visit& v, int value) { return v.time < value; });
+        while (it != end && it->time == time && it->agent != agent) ++it;
+        assert(it != end && it->time == time);
+        if (it != end && it->time == time) {
+            erase_visit(s, static_cast<int>(it - list));
+            --moving_steps_;
         }
-        if (it != list.end() && it->time == time) list.erase(it);
-        index_.erase(path[t], time, agent);
-        if (sharer != kNoAgent) index_.insert(path[t], time, sharer);
     }
-    const auto goal = static_cast<std::size_t>(path[last]);
-    if (parked_agent_[goal] == agent) {
-        parked_from_[goal] = kForever;
-        parked_agent_[goal] = kNoAgent;
+    Slot& goal = writable_slot(path[last]);
+    if (goal.parked_agent == agent) {
+        goal.parked_from = kForever;
+        goal.parked_agent = kNoAgent;
     }
 }
 
 void PathTable::clear() {
-    for (auto& list : visits_) list.clear();
-    std::fill(parked_from_.begin(), parked_from_.end(), kForever);
-    std::fill(parked_agent_.begin(), parked_agent_.end(), kNoAgent);
-    index_.clear();
-}
-
-bool PathTable::next_free_span(int v, int t, FreeSpan& out) const {
-    const int parked = parked_from_[static_cast<std::size_t>(v)];
-    const auto& list = visits_[static_cast<std::size_t>(v)];
-    auto it = std::lower_bound(list.begin(), list.end(), t,
-                               [](const Visit& visit, int value) { return visit.time < value; });
-    int first = t;
-    // Skip a run of occupied steps (several agents may share a step when stored paths overlap).
-    while (it != list.end() && it->time <= first) {
-        if (it->time == first) ++first;
-        ++it;
-    }
-    if (first >= parked) return false;
-    out.first = first;
-    out.agent_before = it != list.begin() && (it - 1)->time == first - 1 ? (it - 1)->agent : kNoAgent;
-    if (it != list.end() && it->time < parked) {
-        out.last = it->time - 1;
-        out.agent_after = it->agent;
-    } else if (parked != kForever) {
-        out.last = parked - 1;
-        out.agent_after = parked_agent_[static_cast<std::size_t>(v)];
-    } else {
-        out.last = kForever;
-        out.agent_after = kNoAgent;
-    }
-    return true;
+    for (auto& page : pages_) std::fill(page.begin(), page.end(), Slot{});
+    for (auto& list : overflow_) list.clear();
+    free_overflow_.clear();
+    for (std::size_t i = overflow_.size(); i-- > 0;) free_overflow_.push_back(static_cast<std::int32_t>(i));
+    moving_steps_ = 0;
 }
 
 }  // namespace lnslab

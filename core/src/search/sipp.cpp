@@ -12,17 +12,16 @@ int latest_departure_arrival(int span_last) { return span_last == kForever ? kFo
 
 Sipp::Sipp(const Instance& instance)
     : instance_(instance),
-      first_at_vertex_(static_cast<std::size_t>(instance.grid().cell_count()), -1),
-      vertex_stamp_(static_cast<std::size_t>(instance.grid().cell_count()), 0) {}
+      at_vertex_(static_cast<std::size_t>(instance.grid().cell_count())) {}
 
 void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, int f, int h) {
     ++stats_.generated;
-    const auto v = static_cast<std::size_t>(vertex);
-    if (vertex_stamp_[v] != stamp_) {
-        vertex_stamp_[v] = stamp_;
-        first_at_vertex_[v] = -1;
+    VertexStates& states = at_vertex_[static_cast<std::size_t>(vertex)];
+    if (states.stamp != stamp_) {
+        states.stamp = stamp_;
+        states.first = -1;
     }
-    for (int n = first_at_vertex_[v]; n != -1; n = nodes_[static_cast<std::size_t>(n)].next_at_vertex) {
+    for (int n = states.first; n != -1; n = nodes_[static_cast<std::size_t>(n)].next_at_vertex) {
         Node& node = nodes_[static_cast<std::size_t>(n)];
         if (node.span_last != span.last) continue;
         if (node.arrival <= arrival) return;
@@ -37,8 +36,8 @@ void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, i
         return;
     }
     const auto id = static_cast<std::int32_t>(nodes_.size());
-    nodes_.push_back({vertex, span.last, span.agent_after, arrival, parent, first_at_vertex_[v], false});
-    first_at_vertex_[v] = id;
+    nodes_.push_back({vertex, span.last, span.agent_after, arrival, parent, states.first, false});
+    states.first = id;
     open_.push({f, h, arrival, id});
 }
 
@@ -56,7 +55,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
 
     ++stamp_;
     if (stamp_ == 0) {  // wrapped: stale stamps could collide, so reset them
-        std::fill(vertex_stamp_.begin(), vertex_stamp_.end(), 0);
+        std::fill(at_vertex_.begin(), at_vertex_.end(), VertexStates{});
         stamp_ = 1;
     }
     nodes_.clear();
@@ -67,8 +66,8 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
 
     while (!open_.empty()) {
         const OpenEntry entry = open_.pop();
-        Node& node = nodes_[static_cast<std::size_t>(entry.node)];
-        if (node.closed || node.arrival != entry.arrival) continue;  // stale entry
+        Node& node = nodes_[static_cast<std::size_t>(entry.node())];
+        if (node.closed || node.arrival != entry.arrival()) continue;  // stale entry
         node.closed = true;
         if ((++stats_.expansions & 4095) == 0 && deadline_ != nullptr && deadline_->expired()) {
             timed_out_ = true;
@@ -79,7 +78,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         const int latest = latest_departure_arrival(node.span_last);
         const int ender = node.span_ender;
         if (u == goal && node.span_last == kForever) {
-            build_path(entry.node, path);
+            build_path(entry.node(), path);
             return true;
         }
         const std::span<const std::int32_t> next = instance_.grid().neighbors(u);
@@ -87,8 +86,8 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         for (std::size_t k = 0; k < next.size(); ++k) {
             const int v = next[k];
             const int hv = h.at_free_index(next_index[k]);
-            int t = arrival + 1;
-            while (t <= latest && table.next_free_span(v, t, span) && span.first <= latest) {
+            if (arrival + 1 > latest || !table.next_free_span(v, arrival + 1, span)) continue;
+            while (span.first <= latest) {
                 int at = span.first;
                 // Arriving at `at` means leaving u at at-1; only a swap can still forbid it: the
                 // agent on v at at-1 moving onto u at `at`, which ends u's span there.
@@ -96,10 +95,9 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
                 if (at <= span.last && at <= latest) {
                     const int f = std::max(at + hv, earliest_finish);
                     if (f > cost_upper_bound) break;  // later spans of v arrive later still
-                    generate(span, v, at, entry.node, f, hv);
+                    generate(span, v, at, entry.node(), f, hv);
                 }
-                if (span.last == kForever) break;
-                t = span.last + 1;
+                if (span.last >= latest || !table.following_free_span(v, span)) break;
             }
         }
     }

@@ -44,7 +44,7 @@ public:
     bool passable(int v) const { return passable_[static_cast<std::size_t>(v)] != 0; }
     /// Passable 4-neighbours of `v` in the fixed order up, left, right, down.
     std::span<const std::int32_t> neighbors(int v) const {
-        return {&neighbors_[static_cast<std::size_t>(v) * 4], degree_[static_cast<std::size_t>(v)]};
+        return {adjacency_[static_cast<std::size_t>(v)].vertex, degree_[static_cast<std::size_t>(v)]};
     }
     /// Number of passable 4-neighbours of `v`.
     int degree(int v) const { return degree_[static_cast<std::size_t>(v)]; }
@@ -64,7 +64,7 @@ public:
     int free_index(int v) const { return free_index_[static_cast<std::size_t>(v)]; }
     /// free_index() of each of neighbors(v), in the same order (saves a lookup in hot loops).
     std::span<const std::int32_t> neighbor_free_indices(int v) const {
-        return {&neighbor_free_index_[static_cast<std::size_t>(v) * 4], degree_[static_cast<std::size_t>(v)]};
+        return {adjacency_[static_cast<std::size_t>(v)].free_index, degree_[static_cast<std::size_t>(v)]};
     }
     /// The whole free_index() map, one entry per cell.
     const std::int32_t* free_index_map() const { return free_index_.data(); }
@@ -77,8 +77,13 @@ private:
     int height_ = 0;
     int free_cells_ = 0;
     std::vector<std::uint8_t> passable_;
-    std::vector<std::int32_t> neighbors_;  // 4 slots per vertex, first degree_[v] used
-    std::vector<std::int32_t> neighbor_free_index_;  // free_index() of each entry of neighbors_
+    // A vertex's neighbours and their free indices (the first degree_[v] of each used), aligned
+    // so a planner reads both from one cache line.
+    struct alignas(32) Adjacency {
+        std::int32_t vertex[4] = {kNoVertex, kNoVertex, kNoVertex, kNoVertex};
+        std::int32_t free_index[4] = {};
+    };
+    std::vector<Adjacency> adjacency_;
     std::vector<std::uint8_t> degree_;
     std::vector<std::uint8_t> mask_;
     std::vector<std::int32_t> free_index_;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file min_heap.hpp
-/// A binary min-heap over a caller-defined strict total order. Standard-library heap algorithms
+/// A 4-ary min-heap over a caller-defined strict total order. Standard-library heap algorithms
 /// may order ties differently on libstdc++ and libc++; with a total order and this one
 /// implementation, every platform pops the same sequence.
 
@@ -28,33 +28,49 @@ public:
         items_.push_back(item);
         std::size_t i = items_.size() - 1;
         while (i > 0) {
-            const std::size_t parent = (i - 1) / 2;
-            if (!less_(items_[i], items_[parent])) break;
-            std::swap(items_[i], items_[parent]);
+            const std::size_t parent = (i - 1) / kArity;
+            if (!less_(item, items_[parent])) break;
+            items_[i] = items_[parent];
             i = parent;
         }
+        items_[i] = item;
     }
 
     /// Removes and returns the least item; heap must not be empty. O(log n).
     T pop() {
         T result = items_.front();
-        items_.front() = items_.back();
+        const T moved = items_.back();
         items_.pop_back();
         const std::size_t n = items_.size();
+        if (n == 0) return result;
+        // Bottom-up: walk the hole down to a leaf along the least children, then lift the moved
+        // last item from there. Searches push items no better than the top, so the last item
+        // belongs near the bottom, and this saves a compare per level against it.
         std::size_t i = 0;
         for (;;) {
-            const std::size_t left = 2 * i + 1;
-            if (left >= n) break;
-            std::size_t child = left;
-            if (left + 1 < n && less_(items_[left + 1], items_[left])) child = left + 1;
-            if (!less_(items_[child], items_[i])) break;
-            std::swap(items_[i], items_[child]);
+            const std::size_t first = kArity * i + 1;
+            if (first >= n) break;
+            std::size_t child = first;
+            const std::size_t last = first + kArity < n ? first + kArity : n;
+            for (std::size_t c = first + 1; c < last; ++c) {
+                if (less_(items_[c], items_[child])) child = c;
+            }
+            items_[i] = items_[child];
             i = child;
         }
+        while (i > 0) {
+            const std::size_t parent = (i - 1) / kArity;
+            if (!less_(moved, items_[parent])) break;
+            items_[i] = items_[parent];
+            i = parent;
+        }
+        items_[i] = moved;
         return result;
     }
 
 private:
+    // Four children per node: half the levels of a binary heap, and siblings share a cache line.
+    static constexpr std::size_t kArity = 4;
     std::vector<T> items_;
     Less less_;
 };

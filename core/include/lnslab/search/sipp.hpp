@@ -64,22 +64,24 @@ private:
         std::int32_t next_at_vertex;  // chain of states sharing a vertex
         bool closed;
     };
+    // An open-list entry. Its order, least first: f; among equal f the state nearer the goal
+    // (where f = t + h this is the later arrival, the usual depth-first tie break), then the
+    // earlier arrival (which matters only where f is the goal's earliest finish: it makes a span's
+    // first expansion use its earliest arrival, so reopening stays rare), then the older node.
+    // All four are non-negative 31-bit values, packed so two integer compares decide.
     struct OpenEntry {
-        std::int32_t f;
-        std::int32_t h;
-        std::int32_t arrival;
-        std::int32_t node;
+        std::uint64_t f_h;           // f << 32 | h
+        std::uint64_t arrival_node;  // arrival << 32 | node
+
+        OpenEntry(int f, int h, int arrival, int node)
+            : f_h(static_cast<std::uint64_t>(f) << 32 | static_cast<std::uint32_t>(h)),
+              arrival_node(static_cast<std::uint64_t>(arrival) << 32 | static_cast<std::uint32_t>(node)) {}
+        int arrival() const { return static_cast<int>(arrival_node >> 32); }
+        int node() const { return static_cast<int>(arrival_node & 0xFFFFFFFFu); }
     };
-    // Least f first; among equal f the state nearer the goal (where f = t + h this is the later
-    // arrival, the usual depth-first tie break), then the earlier arrival (which matters only where
-    // f is the goal's earliest finish: it makes a span's first expansion use its earliest arrival,
-    // so reopening stays rare), then the older node.
     struct OpenOrder {
         bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-            if (a.f != b.f) return a.f < b.f;
-            if (a.h != b.h) return a.h < b.h;
-            if (a.arrival != b.arrival) return a.arrival < b.arrival;
-            return a.node < b.node;
+            return a.f_h != b.f_h ? a.f_h < b.f_h : a.arrival_node < b.arrival_node;
         }
     };
 
@@ -89,8 +91,13 @@ private:
     const Instance& instance_;
     std::vector<Node> nodes_;
     MinHeap<OpenEntry, OpenOrder> open_;
-    std::vector<std::int32_t> first_at_vertex_;
-    std::vector<std::uint32_t> vertex_stamp_;
+    // Per vertex, the first state of this search at it; `stamp` tells whether `first` is from
+    // this search. One array, so a successor costs one cache miss here, not two.
+    struct VertexStates {
+        std::uint32_t stamp = 0;
+        std::int32_t first = -1;
+    };
+    std::vector<VertexStates> at_vertex_;
     std::uint32_t stamp_ = 0;
     const Deadline* deadline_ = nullptr;
     bool timed_out_ = false;
