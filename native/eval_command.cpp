@@ -161,6 +161,8 @@ CLI::App& add_eval_command(CLI::App& app, EvalOptions& o) {
     cmd.add_option("--run-dir", o.run_dir, "Run folder (database, initial states, logs); default the plan's run_dir or runs/<name>");
     cmd.add_option("--jobs,-j", o.jobs, "Runs at once on this machine")->check(positive())->capture_default_str();
     cmd.add_flag("--dry-run", o.dry_run, "Print the number of runs and the estimated core hours, run nothing");
+    cmd.add_flag("--retry-failed", o.retry_failed,
+                 "Give runs that failed (failed, crashed, timeout, oom) all their attempts again, e.g. after fixing the cause");
     cmd.add_option("--memory-cap", o.memory_cap_mib, "Address-space cap of every run in MiB (0: none); default the plan's")
         ->check(CLI::NonNegativeNumber);
     cmd.add_option("--lnslab", o.lnslab, "The lnslab binary the runs use (default: this one)");
@@ -194,6 +196,11 @@ int run_eval(const EvalOptions& o) {
     Result<OpenRun> run = open_run(plan.value(), cells);
     if (!run.is_ok()) return fail(run.message());
     ResultDb& db = run.value().db;
+    if (o.retry_failed && !o.collect) {
+        Result<long long> reset = db.grant_fresh_attempts();
+        if (!reset.is_ok()) return fail(reset.message());
+        std::printf("%lld failed runs get their attempts again\n", reset.value());
+    }
     if (o.collect) return run_collect(plan.value(), db);
     if (o.slurm) return run_submit(plan.value(), cells, db, o, lnslab);
     return run_here(plan.value(), cells, db, o.jobs, lnslab);

@@ -17,6 +17,7 @@ struct EvalOptions {
     std::string run_dir;           ///< overrides the plan's
     int jobs = 1;
     bool dry_run = false;
+    bool retry_failed = false;     ///< failed runs get their attempts back
     long long memory_cap_mib = -1; ///< overrides the plan's when ≥ 0
     std::string lnslab;            ///< solver binary; default this executable
     bool slurm = false;

@@ -257,6 +257,13 @@ Status ResultDb::sync_cells(const std::vector<Cell>& cells) {
     });
 }
 
+Result<long long> ResultDb::grant_fresh_attempts() {
+    if (Status s = exec("UPDATE cells SET attempts = 0 WHERE status IN ('failed', 'crashed', 'timeout', 'oom')"); !s.is_ok()) {
+        return s;
+    }
+    return static_cast<long long>(sqlite3_changes(db_));
+}
+
 Result<std::vector<CellRow>> ResultDb::rows(bool with_results) const {
     const std::string sql = std::string(
                                 "SELECT key, kind, map, agents, scenario, seed, init_solver, method, strategy, replan, size, "

@@ -83,6 +83,10 @@ public:
     /// A done row is kept as it is.
     Status add_attempt(const std::string& key, const AttemptOutcome& outcome);
 
+    /// Gives every row whose attempts ended in a retryable failure (failed, crashed, timeout,
+    /// oom) its attempts back, so the next run tries it again; returns how many rows.
+    Result<long long> grant_fresh_attempts();
+
     /// Sets the status of a row that was not run (no initial state), keeping its attempts.
     Status set_status(const std::string& key, CellStatus status, const std::string& message);
 

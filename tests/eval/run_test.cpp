@@ -251,6 +251,19 @@ TEST(EvalRun, FailuresAreClassifiedAndRetriedUpToTheLimit) {
     EXPECT_EQ(cell(3).attempts, 3);
     EXPECT_EQ(cell(0).attempts, 1);
     EXPECT_EQ(cell(5).status, CellStatus::kNoInitial);
+
+    // --retry-failed gives the four failures (not the unsolved state, not the done cell) all
+    // their attempts again: one each, with no retries in the plan.
+    write_file(dir.file("plan.json"), bundled_plan(plan + "0"));
+    std::vector<std::string> retry = args;
+    retry.push_back("--retry-failed");
+    EXPECT_EQ(run_lnslab(retry, dir.file("log4")), 1);
+    EXPECT_NE(read_file(dir.file("log4")).find("4 failed runs get their attempts again"), std::string::npos) << read_file(dir.file("log4"));
+    rows = rows_by_key(dir.file("run/results.sqlite"));
+    for (const int seed : {1, 2, 3, 4}) EXPECT_EQ(cell(seed).attempts, 1) << seed;
+    EXPECT_EQ(cell(1).status, CellStatus::kCrashed);
+    EXPECT_EQ(cell(0).attempts, 1);
+    EXPECT_EQ(rows.at("init/lnslab-random-32-32-15/a100/s1/seed5/lns2").attempts, 1);
 }
 
 TEST(EvalRun, TheMemoryCapTurnsABlowUpIntoOneOomCell) {
