@@ -14,7 +14,8 @@ Sipp::Sipp(const Instance& instance)
     : instance_(instance),
       at_vertex_(static_cast<std::size_t>(instance.grid().cell_count())) {}
 
-void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, int f, int h) {
+// Inlined into plan(), its one hot caller: the call cost a fifth of each generated state.
+[[gnu::always_inline]] inline void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, int f, int h) {
     ++stats_.generated;
     VertexStates& states = at_vertex_[static_cast<std::size_t>(vertex)];
     if (states.stamp != stamp_) {
@@ -32,13 +33,34 @@ void Sipp::generate(const FreeSpan& span, int vertex, int arrival, int parent, i
         node.parent = parent;
         stats_.reopened += node.closed ? 1 : 0;
         node.closed = false;
-        open_.push({f, h, arrival, n});
+        push_open({f, h, arrival, n}, f);
         return;
     }
     const auto id = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back({vertex, span.last, span.agent_after, arrival, parent, states.first, false});
     states.first = id;
-    open_.push({f, h, arrival, id});
+    push_open({f, h, arrival, id}, f);
+}
+
+inline void Sipp::push_open(const OpenEntry& entry, int f) {
+    if (f <= open_f_) {  // never below (f never decreases); were it, the heap would still order it
+        open_.push(entry);
+        return;
+    }
+    const auto bucket = static_cast<std::size_t>(f - root_f_);
+    if (bucket >= later_.size()) later_.resize(bucket + 1);
+    later_[bucket].push_back(entry);
+    ++waiting_;
+}
+
+inline Sipp::OpenEntry Sipp::pop_open() {
+    while (open_.empty()) {
+        std::vector<OpenEntry>& next = later_[static_cast<std::size_t>(++open_f_ - root_f_)];
+        for (const OpenEntry& entry : next) open_.push(entry);
+        waiting_ -= next.size();
+        next.clear();
+    }
+    return open_.pop();
 }
 
 bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& path) {
@@ -60,12 +82,18 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
     }
     nodes_.clear();
     open_.clear();
+    for (std::size_t i = 0; waiting_ > 0 && i < later_.size(); ++i) {  // a search that stopped early
+        waiting_ -= later_[i].size();
+        later_[i].clear();
+    }
     const int root_f = std::max(h[start], earliest_finish);
     if (root_f > cost_upper_bound) return false;
+    root_f_ = root_f;
+    open_f_ = root_f;
     generate(span, start, 0, -1, root_f, h[start]);
 
-    while (!open_.empty()) {
-        const OpenEntry entry = open_.pop();
+    while (!open_empty()) {
+        const OpenEntry entry = pop_open();
         Node& node = nodes_[static_cast<std::size_t>(entry.node())];
         if (node.closed || node.arrival != entry.arrival()) continue;  // stale entry
         node.closed = true;

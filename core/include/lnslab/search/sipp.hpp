@@ -90,7 +90,19 @@ private:
 
     const Instance& instance_;
     std::vector<Node> nodes_;
-    MinHeap<OpenEntry, OpenOrder> open_;
+    // The open list. f never decreases along a search (a successor arrives at least a step later
+    // and the distance heuristic drops by at most one), so entries of a later f wait unordered in
+    // per-f buckets and only the entries of the f being expanded form a heap: the same order as
+    // one heap over everything, with smaller heaps.
+    void push_open(const OpenEntry& entry, int f);
+    bool open_empty() const { return open_.empty() && waiting_ == 0; }
+    OpenEntry pop_open();
+
+    MinHeap<OpenEntry, OpenOrder> open_;           // the entries with f == open_f_
+    std::vector<std::vector<OpenEntry>> later_;  // later_[f - root_f_]: entries waiting for f
+    std::size_t waiting_ = 0;                      // entries in later_
+    int root_f_ = 0;
+    int open_f_ = 0;
     // Per vertex, the first state of this search at it; `stamp` tells whether `first` is from
     // this search. One array, so a successor costs one cache miss here, not two.
     struct VertexStates {
