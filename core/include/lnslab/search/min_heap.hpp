@@ -26,14 +26,7 @@ public:
     /// Adds an item. O(log n).
     void push(const T& item) {
         items_.push_back(item);
-        std::size_t i = items_.size() - 1;
-        while (i > 0) {
-            const std::size_t parent = (i - 1) / kArity;
-            if (!less_(item, items_[parent])) break;
-            items_[i] = items_[parent];
-            i = parent;
-        }
-        items_[i] = item;
+        lift(items_.size() - 1, item);
     }
 
     /// Removes and returns the least item; heap must not be empty. O(log n).
@@ -58,17 +51,22 @@ public:
             items_[i] = items_[child];
             i = child;
         }
-        while (i > 0) {
-            const std::size_t parent = (i - 1) / kArity;
-            if (!less_(moved, items_[parent])) break;
-            items_[i] = items_[parent];
-            i = parent;
-        }
-        items_[i] = moved;
+        lift(i, moved);
         return result;
     }
 
 private:
+    // Puts `item` into the hole at `i`, moving the hole up past the parents it beats.
+    void lift(std::size_t i, const T& item) {
+        while (i > 0) {
+            const std::size_t parent = (i - 1) / kArity;
+            if (!less_(item, items_[parent])) break;
+            items_[i] = items_[parent];
+            i = parent;
+        }
+        items_[i] = item;
+    }
+
     // Four children per node: half the levels of a binary heap, and siblings share a cache line.
     static constexpr std::size_t kArity = 4;
     std::vector<T> items_;
