@@ -94,7 +94,7 @@ void PathTable::remove(int agent, std::span<const std::int32_t> path) {
         Slot& s = writable_slot(path[t]);
         const Visit* list = visits(s);
         const Visit* end = list + s.count;
-        const Visit* it = std::lower_bound(list, end, time, [](const Visit& v, int value) { return v.time < value; });
+        const Visit* it = first_visit_from(s, time);
         while (it != end && it->time == time && it->agent != agent) ++it;
         assert(it != end && it->time == time);
         if (it != end && it->time == time) {
