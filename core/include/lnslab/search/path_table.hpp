@@ -32,7 +32,8 @@ struct FreeSpan {
 /// and parks at path[T] from T on. Normally at most one agent per (vertex, time); stored paths may
 /// overlap (a search holding several unresolved paths), in which case the free spans stay exact,
 /// occupant() names one of the agents, and FreeSpan's neighbours name one of those present.
-/// At most one agent parks on a vertex.
+/// At most one agent parks on a vertex. Lookups read the vertex's slot (one cache line) and, for a
+/// vertex with more than six visits, one stride of its visit list: constant time in practice.
 class PathTable {
 public:
     /// A table for a grid of `cell_count` cells.
@@ -45,7 +46,7 @@ public:
     /// Erases every path.
     void clear();
 
-    /// The agent at `v` at time `t` (including one parked there), or kNoAgent. O(1).
+    /// The agent at `v` at time `t` (including one parked there), or kNoAgent.
     int occupant(int v, int t) const {
         const Slot& s = slot(v);
         if (t >= s.parked_from) return s.parked_agent;
@@ -53,14 +54,14 @@ public:
     }
     /// occupant() except an agent that has been sitting at its goal `v` since before `t`: the
     /// vertex occupancy the published path tables keep (they record an agent at its goal only at
-    /// its arrival). O(1).
+    /// its arrival).
     int visitor(int v, int t) const {
         const Slot& s = slot(v);
         if (t > s.parked_from) return kNoAgent;
         return t == s.parked_from ? s.parked_agent : visitor_at(s, t);
     }
     /// True when an agent at `from` at time `t` may not be at `to` at `t + 1` (`to == from` is a
-    /// wait): `to` is occupied at t+1, or the occupant of `to` at t moves to `from` (a swap). O(1).
+    /// wait): `to` is occupied at t+1, or the occupant of `to` at t moves to `from` (a swap).
     bool move_blocked(int from, int to, int t) const {
         if (occupant(to, t + 1) != kNoAgent) return true;
         if (from == to) return false;
