@@ -12,12 +12,9 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 rev="${1:-0234485}"
 after="$root/build/native/native/lnslab"
 work="$(mktemp -d)"
-trap 'git -C "$root" worktree remove --force "$work/before-src" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
+trap 'rm -rf "$work"' EXIT
 
-git -C "$root" worktree add --detach "$work/before-src" "$rev" >/dev/null
-cmake -S "$work/before-src" -B "$work/before-build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$work/before-build" --target lnslab -j "$(nproc)" >/dev/null
-before="$work/before-build/native/lnslab"
+before="$("$root/scripts/build-revision.sh" "$rev" "$work/before")"
 
 "$after" gen map --type random --width 1024 --height 1024 --obstacles 10 --seed 1 --out "$work/r1024.map" >/dev/null
 "$after" gen scen --map "$work/r1024.map" --agents 2000 --seed 1 --out "$work/r1024.scen" >/dev/null

@@ -17,16 +17,13 @@ rounds="${2:-3}"
 maps="${LNSLAB_MAPS:-$root/../shared/maps}"
 scale="${SCALE:-1}"
 work="$(mktemp -d)"
-trap 'git -C "$root" worktree remove --force "$work/before-src" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
+trap 'rm -rf "$work"' EXIT
 
 echo "building $rev and the current tree ..." >&2
-git -C "$root" worktree add --detach "$work/before-src" "$rev" >/dev/null 2>&1
-cmake -S "$work/before-src" -B "$work/before-build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$work/before-build" --target lnslab >/dev/null
+before="$("$root/scripts/build-revision.sh" "$rev" "$work/before")"
 [ -f "$root/build/native/CMakeCache.txt" ] ||
   cmake -S "$root" -B "$root/build/native" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$root/build/native" --target lnslab >/dev/null
-before="$work/before-build/native/lnslab"
 after="$root/build/native/native/lnslab"
 
 # run <binary> <out.json> <time file> args...: one solve, its peak RSS in the time file.

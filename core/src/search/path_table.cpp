@@ -15,6 +15,7 @@ PathTable::Slot& PathTable::writable_slot(int v) {
 }
 
 void PathTable::insert_visit(Slot& s, Visit visit) {
+    const bool long_list = s.count >= kInlineVisits;  // where the list lives once this visit is in
     if (s.count == kInlineVisits) {  // the list outgrows the slot: move it to an overflow list
         if (free_overflow_.empty()) {
             free_overflow_.push_back(static_cast<std::int32_t>(overflow_.size()));
@@ -24,9 +25,8 @@ void PathTable::insert_visit(Slot& s, Visit visit) {
         free_overflow_.pop_back();
         overflow_[static_cast<std::size_t>(s.overflow)].assign(s.inline_visits, s.inline_visits + kInlineVisits);
     }
-    Visit* list = s.count < kInlineVisits ? s.inline_visits : nullptr;
-    std::vector<Visit>* long_list = list == nullptr ? &overflow_[static_cast<std::size_t>(s.overflow)] : nullptr;
-    if (long_list != nullptr) list = long_list->data();
+    std::vector<Visit>* overflow = long_list ? &overflow_[static_cast<std::size_t>(s.overflow)] : nullptr;
+    Visit* list = long_list ? overflow->data() : s.inline_visits;
     // Paths mostly arrive in time order per vertex, so the insertion point is usually the end.
     Visit* end = list + s.count;
     Visit* at = end;
@@ -34,14 +34,14 @@ void PathTable::insert_visit(Slot& s, Visit visit) {
         at = std::upper_bound(list, end, visit.time, [](int value, const Visit& v) { return value < v.time; });
     }
     const auto position = at - list;
-    if (long_list != nullptr) {
-        long_list->insert(long_list->begin() + position, visit);
-    } else {
-        std::copy_backward(list + position, list + s.count, list + s.count + 1);
-        list[position] = visit;
-    }
     ++s.count;
-    if (long_list != nullptr) refresh_sample_times(s, static_cast<int>(position), s.count - 1);
+    if (long_list) {
+        overflow->insert(overflow->begin() + position, visit);
+        refresh_sample_times(s, static_cast<int>(position), s.count - 1);
+    } else {
+        std::copy_backward(at, end, end + 1);
+        *at = visit;
+    }
 }
 
 void PathTable::refresh_sample_times(Slot& s, int changed_from, int old_count) {
