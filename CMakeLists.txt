@@ -11,6 +11,16 @@ endif()
 
 option(LNSLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LNSLAB_FUZZ "Build only the core and the libFuzzer targets (clang), with ASan and UBSan" OFF)
+# LibTorch (Debian's libtorch-dev) for Neural-LNS in the native command line. Off where it cannot
+# work: libtorch is not built with sanitizers, and wasm has no LibTorch.
+option(LNSLAB_TORCH "Build Neural-LNS (LibTorch) into the native lnslab" ON)
+if(EMSCRIPTEN OR LNSLAB_FUZZ OR LNSLAB_SANITIZE)
+  set(LNSLAB_TORCH OFF)
+endif()
+if(LNSLAB_TORCH)
+  # Debian installs TorchConfig.cmake in /usr/lib/<triplet>/cmake/Torch, on the default path.
+  find_package(Torch REQUIRED)
+endif()
 set(LNSLAB_MAPS "${CMAKE_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Folder with the MovingAI benchmark maps and scenarios (overridden at run time by LNSLAB_MAPS)")
 

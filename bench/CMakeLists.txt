@@ -19,3 +19,11 @@ target_compile_definitions(lnslab-bench PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MA
 
 # A smoke pass in every test run so the benchmarks cannot rot: bundled scenes only, tiny budgets.
 add_test(NAME bench_smoke COMMAND lnslab-bench --benchmark_filter=lnslab- --benchmark_min_time=0.001)
+
+# lnslab-nns-bench: Neural-LNS forward passes (100 candidates) at several widths on the pooled
+# grids of empty-32-32 and den520d, on one thread. Not part of `make bench` or the tests: the
+# reference widths take seconds per pass.
+if(LNSLAB_TORCH)
+  add_executable(lnslab-nns-bench nns_forward_bench.cpp)
+  target_link_libraries(lnslab-nns-bench PRIVATE lnslab_torch lnslab_core lnslab_warnings benchmark::benchmark)
+endif()

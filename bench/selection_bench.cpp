@@ -82,6 +82,7 @@ void contextual_bandit_only(benchmark::State& state, const LoadedScene* scene) {
 void register_selection_benchmarks(const std::vector<LoadedScene>& scenes) {
     for (const LoadedScene& scene : scenes) {
         for (const StrategyEntry& entry : strategy_registry()) {
+            if (!strategy_available(entry, nullptr)) continue;
             std::string model = entry.learned ? shipped_model(scene, entry.name) : std::string();
             if (entry.learned && model.empty()) continue;  // no model for this map
             const std::string name = "select/" + scene.label + "/" + std::string(entry.name) + "/8";

@@ -39,6 +39,11 @@ add_library(lnslab_svm_trainer STATIC svm_trainer.cpp)
 target_link_libraries(lnslab_svm_trainer PRIVATE lnslab_warnings dlib::dlib)
 target_include_directories(lnslab_svm_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Neural-LNS training data (`lnslab collect`, `lnslab train nns`), with or without LibTorch.
+add_library(lnslab_nns_data STATIC nns/nns_dataset.cpp)
+target_include_directories(lnslab_nns_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lnslab_nns_data PUBLIC lnslab_core lnslab_eval PRIVATE lnslab_warnings)
+
 add_executable(lnslab
   main.cpp
   iteration_log.cpp
@@ -49,9 +54,24 @@ add_executable(lnslab
   eval_command.cpp
   report_command.cpp
   train_command.cpp
+  collect_command.cpp
+  nns_train_command.cpp
 )
 # Trained models shipped with the project, for learned strategies given no --model.
-target_link_libraries(lnslab PRIVATE lnslab_eval lnslab_core lnslab_svm_trainer lnslab_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(lnslab PRIVATE lnslab_eval lnslab_nns_data lnslab_core lnslab_svm_trainer lnslab_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(lnslab PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}"
                                           LNSLAB_DEFAULT_MODELS="${CMAKE_SOURCE_DIR}/maps/models"
                                           LNSLAB_FIGURES_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/report_figures.py")
+
+# Neural-LNS's network and its LibTorch runtime, for `lnslab` and the tests.
+if(LNSLAB_TORCH)
+  file(GLOB LNSLAB_TORCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nns/*.cpp)
+  # The dataset file needs no LibTorch (`lnslab collect` works without it): lnslab_nns_data.
+  list(REMOVE_ITEM LNSLAB_TORCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nns/nns_dataset.cpp)
+  add_library(lnslab_torch STATIC ${LNSLAB_TORCH_SOURCES})
+  target_include_directories(lnslab_torch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lnslab_torch PUBLIC lnslab_core ${TORCH_LIBRARIES} PRIVATE lnslab_warnings)
+  target_link_libraries(lnslab_torch PUBLIC lnslab_nns_data)
+  target_link_libraries(lnslab PRIVATE lnslab_torch)
+  target_compile_definitions(lnslab PRIVATE LNSLAB_HAS_TORCH=1)
+endif()

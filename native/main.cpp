@@ -5,9 +5,11 @@
 #include <new>
 #include <string>
 
+#include "collect_command.hpp"
 #include "eval_command.hpp"
 #include "exit_codes.hpp"
 #include "gen_command.hpp"
+#include "nns_train_command.hpp"
 #include "report_command.hpp"
 #include "solve_command.hpp"
 #include "train_command.hpp"
@@ -28,6 +30,11 @@ int main(int argc, char** argv) {
     TrainSvmOptions train_svm;
     for (int i = 0; i < argc; ++i) train_svm.command += (i == 0 ? "lnslab" : std::string(" ") + argv[i]);
     CLI::App& train_cmd = add_train_command(app, train_svm);
+    TrainNnsOptions train_nns;
+    train_nns.command = train_svm.command;
+    CLI::App& train_nns_cmd = add_train_nns_command(train_cmd, train_nns);
+    CollectOptions collect;
+    CLI::App& collect_cmd = add_collect_command(app, collect);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -44,6 +51,8 @@ int main(int argc, char** argv) {
         if (solve_cmd.parsed()) return run_solve(solve);
         if (eval_cmd.parsed()) return run_eval(eval);
         if (report_cmd.parsed()) return run_report(report);
+        if (collect_cmd.parsed()) return run_collect(collect);
+        if (train_nns_cmd.parsed()) return run_train_nns(train_nns);
         if (train_cmd.parsed()) return run_train_svm(train_svm);
         if (gen_cmd.parsed()) {
             if (gen_cmd.get_subcommand("map")->parsed()) return run_gen_map(gen_map);

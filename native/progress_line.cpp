@@ -1,5 +1,6 @@
 #include "progress_line.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <unistd.h>
 
@@ -23,6 +24,13 @@ void ProgressLine::clear() {
 void ProgressLine::finish() {
     if (drawn_) std::fputs("\n", stderr);
     drawn_ = false;
+}
+
+std::string duration_text(double seconds) {
+    char text[32];
+    const long s = std::lround(seconds);
+    std::snprintf(text, sizeof text, "%ldh%02ldm%02lds", s / 3600, s / 60 % 60, s % 60);
+    return text;
 }
 
 }  // namespace lnslab::native

@@ -27,4 +27,7 @@ private:
     static constexpr double kInterval = 0.25;
 };
 
+/// `seconds` as "1h02m03s", for progress and summary lines.
+std::string duration_text(double seconds);
+
 }  // namespace lnslab::native

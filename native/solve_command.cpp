@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <span>
 
 #include "exit_codes.hpp"
@@ -14,6 +15,7 @@
 #include "lnslab/check/validator.hpp"
 #include "lnslab/io/paths_format.hpp"
 #include "lnslab/init/initial_solver_registry.hpp"
+#include "lnslab/learn/neural_runtime.hpp"
 #include "lnslab/lns/parameters.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lnslab/replan/replanner_registry.hpp"
@@ -22,6 +24,10 @@
 #include "progress_line.hpp"
 #include "solve_report.hpp"
 #include "steady_clock.hpp"
+
+#ifdef LNSLAB_HAS_TORCH
+#include "nns/torch_runtime.hpp"
+#endif
 
 namespace lnslab::native {
 namespace {
@@ -53,7 +59,9 @@ void list_entries(std::string& out, const char* title, std::span<const Entry> en
     for (const Entry& e : entries) {
         std::string name(e.name);
         name.resize(std::max<std::size_t>(name.size() + 2, 20), ' ');
-        out += "  " + name + std::string(e.description) + "\n";
+        std::string note;
+        if constexpr (requires { e.neural; }) note = e.neural ? " (needs a native build with LibTorch)" : "";
+        out += "  " + name + std::string(e.description) + note + "\n";
     }
 }
 
@@ -114,6 +122,7 @@ Result<SessionConfig> solve_config(const SolveOptions& o, std::vector<OptionFile
     const std::vector<Parameter> parameters = session_parameters();
     bool time_limit_given = false;
     bool max_iterations_given = false;
+    bool replan_given = false;
     for (std::size_t i = 0; i < parameters.size() && i < o.settings.size(); ++i) {
         if (!o.given[i]) continue;
         const std::string_view name = parameters[i].name;
@@ -127,17 +136,22 @@ Result<SessionConfig> solve_config(const SolveOptions& o, std::vector<OptionFile
         if (Status s = set_parameter(config, name, value); !s.is_ok()) return Status::error("--" + s.message());
         time_limit_given |= name == "time-limit";
         max_iterations_given |= name == "max-iterations";
+        replan_given |= name == "replan";
     }
     // An iteration limit alone means no time limit.
     if (max_iterations_given && !time_limit_given) config.lns.time_limit = std::numeric_limits<double>::infinity();
     const StrategyEntry* strategy = find_strategy(config.lns.strategy);
+    // A strategy whose setting replans its own way (ori-nns: PBS) unless the user says otherwise.
+    if (strategy != nullptr && !strategy->default_replanner.empty() && !replan_given) {
+        config.lns.replanner = std::string(strategy->default_replanner);
+    }
     const bool model_given = std::any_of(files.begin(), files.end(), [](const OptionFile& f) { return f.option == kModelOption; });
     if (strategy != nullptr && strategy->learned && !model_given) {
         const std::string map = std::filesystem::path(o.map_path).stem().string();
         const std::filesystem::path shipped = models_folder() / (map + "-" + std::string(strategy->name) + ".json");
         if (!std::filesystem::exists(shipped)) {
             return Status::error("--strategy " + std::string(strategy->name) + " needs a trained model: give --model F (there is no " +
-                                 shipped.string() + "; lnslab train svm makes one)");
+                                 shipped.string() + "; lnslab train " + (strategy->neural ? "nns" : "svm") + " makes one)");
         }
         Result<std::string> text = read_text_file(shipped.string());
         if (!text.is_ok()) return text.status();
@@ -157,6 +171,21 @@ int run_solve(const SolveOptions& o) {
     current_activity() = "reading the scenario";
     Result<std::string> scen_text = read_text_file(o.scenario_path);
     if (!scen_text.is_ok()) return fail_input(scen_text.message());
+    // A neural strategy's network runs on LibTorch, finding the weights beside the sidecar.
+    std::unique_ptr<NeuralRuntime> neural;
+    if (const StrategyEntry* strategy = find_strategy(config.value().lns.strategy); strategy != nullptr && strategy->neural) {
+#ifdef LNSLAB_HAS_TORCH
+        std::string folder = ".";
+        for (const OptionFile& f : files) {
+            if (f.option == kModelOption) folder = std::filesystem::path(f.path).parent_path().string();
+        }
+        neural = std::make_unique<TorchRuntime>(folder.empty() ? "." : folder);
+        config.value().lns.neural_runtime = neural.get();
+#else
+        return fail_usage("--strategy " + std::string(strategy->name) +
+                          " needs LibTorch, and this lnslab was built without it (LNSLAB_TORCH=OFF)");
+#endif
+    }
     SteadyClock clock;
     Session session(clock);
     current_activity() = "loading the instance";

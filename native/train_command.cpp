@@ -111,13 +111,6 @@ double average_rank(const std::vector<Query>& queries, const std::vector<double>
     return total / static_cast<double>(queries.size());
 }
 
-std::string duration_text(double seconds) {
-    char text[32];
-    const long s = std::lround(seconds);
-    std::snprintf(text, sizeof text, "%ldh%02ldm%02lds", s / 3600, s / 60 % 60, s % 60);
-    return text;
-}
-
 }  // namespace
 
 CLI::App& add_train_command(CLI::App& app, TrainSvmOptions& o) {
@@ -141,7 +134,8 @@ CLI::App& add_train_command(CLI::App& app, TrainSvmOptions& o) {
     svm.add_option("--iterations", o.iterations, "Training iterations (and states per validation scene)")->check(positive())->capture_default_str();
     svm.add_option("--seed", o.seed,
                    "Seed: training scene i is `lnslab gen scen --seed <1000 + 100*seed + i>`, validation scene j the same "
-                   "with i = 50 + j")
+                   "with i = 50 + j (at most 2^53: the model records it as a JSON number)")
+        ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53))
         ->capture_default_str();
     svm.add_option("--c", o.c, "The SVM's regularisation constant C")->check(positive())->capture_default_str();
     svm.add_option("--init", o.init, "Initial solver of every scene")->capture_default_str();

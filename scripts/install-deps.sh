@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages lnslab needs, only those missing.
 #   scripts/install-deps.sh native   compiler, CMake, CLI11, JSON, SQLite, GoogleTest, Google
-#                                    Benchmark, dlib, matplotlib (the whole native build: `make demo`,
-#                                    `make bench`, `lnslab eval` and `lnslab report`)
+#                                    Benchmark, dlib, LibTorch with OpenBLAS (Debian's LibTorch calls the
+#                                    system BLAS; the reference BLAS is 2-5x slower), matplotlib (the whole native build:
+#                                    `make demo`, `make bench`, `lnslab eval` and `lnslab report`)
 #   scripts/install-deps.sh slurm    Slurm and munge (`lnslab eval --slurm` on this machine, and
 #                                    its test: scripts/slurm-local.sh)
 #   scripts/install-deps.sh fuzz     native plus clang (libFuzzer, `make fuzz`)
@@ -10,7 +11,7 @@
 set -euo pipefail
 
 profile="${1:-all}"
-native=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev libdlib-dev python3-matplotlib)
+native=(g++ cmake ninja-build make libcli11-dev nlohmann-json3-dev libsqlite3-dev libgtest-dev libbenchmark-dev libdlib-dev libtorch-dev libopenblas0-serial python3-matplotlib)
 slurm=(slurm-wlm munge)
 packages=("${native[@]}")
 if [ "$profile" = slurm ]; then

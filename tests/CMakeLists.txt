@@ -37,6 +37,7 @@ add_executable(lnslab_tests
   map_format_test.cpp
   metrics_test.cpp
   neighborhood_test.cpp
+  nns_test.cpp
   parameters_test.cpp
   path_table_test.cpp
   pbs_test.cpp
@@ -84,3 +85,26 @@ gtest_discover_tests(lnslab_eval_tests DISCOVERY_TIMEOUT 60)
 # A real single-node Slurm (root only; says why when skipped).
 add_test(NAME slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:lnslab> ${CMAKE_SOURCE_DIR} ${LNSLAB_SANITIZE})
 set_tests_properties(slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The Neural-LNS network, its weights files and the LibTorch runtime (only with LibTorch).
+if(LNSLAB_TORCH)
+  add_executable(lnslab_nns_tests nns_network_test.cpp test_support.cpp)
+  target_link_libraries(lnslab_nns_tests PRIVATE lnslab_torch lnslab_core lnslab_warnings GTest::gtest_main)
+  target_compile_definitions(lnslab_nns_tests PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}")
+  gtest_discover_tests(lnslab_nns_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# Neural-LNS data and its commands with the real binary: the dataset file, `lnslab collect`, and
+# with LibTorch the trainer, `lnslab train nns` and `lnslab solve --strategy nns`.
+add_executable(lnslab_nns_command_tests nns_dataset_test.cpp nns_commands_test.cpp eval/eval_support.cpp test_support.cpp)
+target_link_libraries(lnslab_nns_command_tests PRIVATE lnslab_nns_data lnslab_eval lnslab_warnings GTest::gtest_main)
+target_include_directories(lnslab_nns_command_tests PRIVATE ${CMAKE_SOURCE_DIR}/native ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lnslab_nns_command_tests PRIVATE LNSLAB_CLI="$<TARGET_FILE:lnslab>" LNSLAB_BUNDLED_MAPS="${CMAKE_SOURCE_DIR}/maps"
+                           LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}" $<$<BOOL:${LNSLAB_SANITIZE}>:LNSLAB_SANITIZED>)
+if(LNSLAB_TORCH)
+  target_sources(lnslab_nns_command_tests PRIVATE nns_trainer_test.cpp)
+  target_link_libraries(lnslab_nns_command_tests PRIVATE lnslab_torch)
+  target_compile_definitions(lnslab_nns_command_tests PRIVATE LNSLAB_HAS_TORCH=1)
+endif()
+add_dependencies(lnslab_nns_command_tests lnslab)
+gtest_discover_tests(lnslab_nns_command_tests DISCOVERY_TIMEOUT 60)

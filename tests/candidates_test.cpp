@@ -155,6 +155,33 @@ TEST(CandidateEvaluator, ASingleDelayedAgentWithRoomImprovesByItsDelayInEveryRun
     EXPECT_EQ(state.delay(), 0);
 }
 
+TEST(CandidateEvaluator, PbsLabelsEachCandidateByOneRunAndLeavesTheStateAlone) {
+    // Agent 0 waits twice before walking row 0; agent 1 sits at its goal on row 1.
+    Result<Instance> instance = testing::instance_from_rows({".....", "....."}, {{0, 0, 4, 0}, {3, 1, 3, 1}});
+    ASSERT_TRUE(instance.is_ok()) << instance.message();
+    const Solution initial{{0, 0, 0, 1, 2, 3, 4}, {8}};
+    SearchState state = std::move(SearchState::create(instance.value(), initial)).value();
+    ManualClock clock;
+    Rng rng(1);
+    const std::uint64_t draws = Rng(1).next_u64();
+    CandidateEvaluator evaluator(instance.value(), 4, 0.6, clock, rng, LabelReplanner::kPbs);
+    CandidateSet set;
+    set.add(std::vector<int>{0}, "handmade");
+    set.add(std::vector<int>{0, 1}, "handmade");
+    set.add(std::vector<int>{1}, "handmade");
+    std::vector<double> improvements;
+    evaluator.evaluate(state, set, improvements);
+    // One run each (whole numbers, though 4 were asked): agent 0's delay, or 0 for agent 1 alone.
+    EXPECT_EQ(improvements, (std::vector<double>{2.0, 2.0, 0.0}));
+    EXPECT_TRUE(evaluator.improving(0));
+    EXPECT_FALSE(evaluator.improving(2));
+    EXPECT_EQ(state.solution(), initial);
+    EXPECT_EQ(rng.next_u64(), draws) << "PBS draws nothing";
+    evaluator.apply(state, set, 1);
+    EXPECT_EQ(state.delay(), 0);
+    EXPECT_TRUE(validate_solution(instance.value(), state.solution()).ok());
+}
+
 TEST(RankedStrategyInTheLoop, TriesCandidatesUntilOneIsAcceptedAndSplitsTheTime) {
     const testing::SolvedInstance f = testing::solved_random_instance(20, 10.0, 90, 4);
     testing::SteppingClock clock(1e-6);

@@ -128,6 +128,7 @@ int main() {
     }
     if (pp.empty()) return 1;
     for (const StrategyEntry& entry : strategy_registry()) {
+        if (!strategy_available(entry, nullptr)) continue;
         LnsOptions options;
         options.strategy = std::string(entry.name);
         options.max_iterations = 300;

@@ -23,6 +23,7 @@ TEST(Lns, DelayNeverIncreasesAndEveryAcceptedSolutionIsValid) {
     const testing::SolvedInstance fixture = testing::solved_random_instance(16, 10.0, 60, 21);
     ManualClock clock;
     for (const StrategyEntry& entry : strategy_registry()) {
+        if (!strategy_available(entry, nullptr)) continue;
         const std::string_view kind = entry.name;
         for (const Acceptance acceptance : {Acceptance::kStrict, Acceptance::kNonWorsening}) {
             LnsOptions options;
@@ -59,6 +60,7 @@ TEST(Lns, SameSeedSameSolutionAndTheIterationLimitIsExact) {
     const testing::SolvedInstance fixture = testing::solved_random_instance(20, 10.0, 90, 4);
     ManualClock clock;
     for (const StrategyEntry& entry : strategy_registry()) {
+        if (!strategy_available(entry, nullptr)) continue;
         const std::string_view kind = entry.name;
         LnsOptions options;
         options.strategy = std::string(kind);

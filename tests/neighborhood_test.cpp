@@ -41,6 +41,7 @@ TEST_F(NeighborhoodTest, EveryStrategyGivesDistinctAgentsOfAboutTheAskedSize) {
     const testing::ViewHolder holder(instance(), solution());
     ASSERT_GT(holder.total_delay, 0);
     for (const StrategyEntry& entry : strategy_registry()) {
+        if (!strategy_available(entry, nullptr)) continue;
         const std::string_view kind = entry.name;
         auto strategy = std::move(make_strategy(kind, instance(), testing::strategy_options(entry, instance()))).value();
         Rng rng(17);

@@ -31,6 +31,7 @@ int main() {
         for (const InitialSolverEntry& init : initial_solver_registry()) {
             for (const ReplannerEntry& replan : replanner_registry()) {
                 for (const StrategyEntry& strategy : strategy_registry()) {
+                    if (!strategy_available(strategy, nullptr)) continue;
                     for (const Acceptance accept : {Acceptance::kStrict, Acceptance::kNonWorsening}) {
                         ++runs;
                         testing::SteppingClock clock(1e-4);  // time limits end every run

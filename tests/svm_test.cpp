@@ -216,7 +216,7 @@ TEST(SvmModel, WritesAndReadsBackExactly) {
     EXPECT_EQ(t.cpu_seconds, 640.25);
     EXPECT_EQ(t.seed, 9007199254740991ULL);
     EXPECT_EQ(t.command, m.training.command);
-    EXPECT_TRUE(check_model_map(back.value(), h.instance.grid()).is_ok());
+    EXPECT_TRUE(check_map_identity(back.value().training.map, h.instance.grid()).is_ok());
 }
 
 // The model text of the hand-built map with `from` replaced by `to` (once).
@@ -257,9 +257,9 @@ TEST(SvmModel, RefusesAModelOfAnotherMapOrSetting) {
     const HandBuilt h = hand_built();
     const SvmModel m = model_with_weights(h.instance.grid());
     const Grid wider = testing::grid_from_rows({".....", ".@...", "....."});
-    EXPECT_EQ(check_model_map(m, wider).message(), "the model was trained on map 'test' (4x3), not on this 5x3 map");
+    EXPECT_EQ(check_map_identity(m.training.map, wider).message(), "the model was trained on map 'test' (4x3), not on this 5x3 map");
     const Grid moved = testing::grid_from_rows({"....", "..@.", "...."});
-    EXPECT_EQ(check_model_map(m, moved).message(),
+    EXPECT_EQ(check_map_identity(m.training.map, moved).message(),
               "the model was trained on map 'test' (4x3), whose obstacles differ from this map's");
 
     const StrategyEntry& svm = *find_strategy("svm");

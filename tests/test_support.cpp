@@ -67,7 +67,7 @@ std::string svm_test_model(const Grid& grid, SvmSetting setting) {
 
 OptionValues strategy_options(const StrategyEntry& entry, const Instance& instance) {
     OptionValues values;
-    if (entry.learned) {
+    if (entry.learned && !entry.neural) {
         const SvmSetting setting = entry.name == "ori-svm" ? SvmSetting::kOri : SvmSetting::kUnified;
         for (const OptionSpec& spec : entry.options) {
             if (spec.name == kModelOption) values.set(spec, svm_test_model(instance.grid(), setting));

@@ -48,8 +48,9 @@ Result<Instance> benchmark_instance(const std::string& map, int scenario, int ag
 /// most in total (the only non-zero weight).
 std::string svm_test_model(const Grid& grid, SvmSetting setting);
 
-/// The options `entry` needs to be made for `instance`: a test model for a learned strategy
-/// (for its setting), none otherwise.
+/// The options `entry` needs to be made for `instance`: a test model for an SVM strategy (for
+/// its setting), none otherwise (neural rows cannot be made without a runtime: see
+/// strategy_available()).
 OptionValues strategy_options(const StrategyEntry& entry, const Instance& instance);
 
 }  // namespace lnslab::testing

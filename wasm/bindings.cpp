@@ -453,14 +453,16 @@ val entry_list(std::span<const Entry> entries) {
         item.set("options", string_array(options));
         if constexpr (requires { e.chooses_size; }) item.set("choosesSize", e.chooses_size);
         if constexpr (requires { e.learned; }) item.set("learned", e.learned);
+        if constexpr (requires { e.neural; }) item.set("neural", e.neural);
         out.call<void>("push", item);
     }
     return out;
 }
 
 /// The registries: {strategies, replanners, initialSolvers}, each [{name, description, options
-/// (setting names), choosesSize and learned (strategies)}], in the order menus list them. A
-/// learned strategy needs its `model` setting: a model file's text.
+/// (setting names), choosesSize, learned and neural (strategies)}], in the order menus list them.
+/// A learned strategy needs its `model` setting: a model file's text. A neural one also needs a
+/// network library, which the WebAssembly build has not: the page shows it as native-only.
 val registry_list() {
     val out = val::object();
     out.set("strategies", entry_list(strategy_registry()));

@@ -264,11 +264,11 @@ function describeParts(catalogue) {
     const heading = document.createElement('h3');
     heading.textContent = PART_TITLES[part];
     const list = document.createElement('ul');
-    for (const { name, description } of catalogue.entries(part)) {
+    for (const { name, description, neural } of catalogue.entries(part)) {
       const item = document.createElement('li');
       const term = document.createElement('b');
       term.textContent = name;
-      item.append(term, `: ${description}`);
+      item.append(term, `: ${description}`, neural ? ' (native only)' : '');
       list.append(item);
     }
     return [heading, list];

@@ -1,7 +1,7 @@
 // What the core offers, as the worker's hello reply carries it: every setting
 // (lnslab.parameters(): name, key, type, default, bounds, choices, description) and the registries
 // of initial solvers, strategies and replan solvers (lnslab.registries(): name, description,
-// options, choosesSize). Menus, defaults, bounds and the options of each part come from here, so
+// options, choosesSize, learned, neural). Menus, defaults, bounds and the options of each part come from here, so
 // the page names no strategy and writes no default of its own.
 
 // The parts a registry lists, each the general setting that chooses one of them, and the
@@ -29,7 +29,8 @@ export class Catalogue {
   }
 
   /** The entries of part `part` ('init', 'strategy' or 'replan'), in menu order:
-   * [{name, description, options, choosesSize}]. */
+   * [{name, description, options, choosesSize, learned, neural}]; neural strategies run only in
+   * the native lnslab. */
   entries(part) {
     return this.registries[REGISTRY_OF_PART[part]];
   }

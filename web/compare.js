@@ -63,7 +63,8 @@ export class CompareView {
   defaultRows() {
     const neighborhoodSize = Number(this.catalogue.defaultOf('neighborhood-size'));
     const replan = this.catalogue.defaultOf('replan');
-    return this.catalogue.names('strategy').map((strategy) => ({ strategy, neighborhoodSize, replan }));
+    return this.catalogue.entries('strategy').filter((e) => !e.neural)
+      .map(({ name }) => ({ strategy: name, neighborhoodSize, replan }));
   }
 
   /** How a row is named in the chart and table (M only where the strategy does not choose it). */
@@ -81,7 +82,8 @@ export class CompareView {
    * of other strategies (all defaults when `rows` is empty or undefined). */
   setRows(rows) {
     const { catalogue } = this;
-    const valid = (rows ?? []).filter((r) => catalogue.entry('strategy', r.strategy) && catalogue.entry('replan', r.replan) && r.neighborhoodSize >= 1);
+    const runnable = (name) => catalogue.entry('strategy', name) && !catalogue.entry('strategy', name).neural;
+    const valid = (rows ?? []).filter((r) => runnable(r.strategy) && catalogue.entry('replan', r.replan) && r.neighborhoodSize >= 1);
     this.config = valid.slice(0, MAX_ROWS).map((r) => ({ ...r }));
     const unused = this.defaultRows().filter((d) => !this.config.some((r) => r.strategy === d.strategy));
     while (this.config.length < MIN_ROWS && unused.length > 0) this.config.push(unused.shift());

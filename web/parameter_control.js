@@ -13,8 +13,10 @@ export function setUpControl(control, parameter, entries) {
   control.title = parameter.description;
   if (control instanceof HTMLSelectElement) {
     const items = entries ?? parameter.choices.map((name) => ({ name, description: '' }));
-    control.replaceChildren(...items.map(({ name, description }) => {
-      const option = new Option(name, name);
+    control.replaceChildren(...items.map(({ name, description, neural }) => {
+      // A neural strategy needs the native lnslab's LibTorch: listed, not chosen, on the page.
+      const option = new Option(neural ? `${name} (native only)` : name, name);
+      option.disabled = Boolean(neural);
       if (description) option.title = description;
       return option;
     }));

@@ -12,6 +12,7 @@
 #include "number_text.hpp"
 #include "lnslab/lns/parameters.hpp"
 #include "lnslab/lns/session_config.hpp"
+#include "lnslab/neighborhood/strategy_registry.hpp"
 
 namespace lnslab::native {
 namespace {
@@ -216,7 +217,9 @@ Status read_method(const json& entry, std::size_t index, const SolveOptionList& 
     if (method.strategy.empty()) return f.error("strategy", "missing");
     if (Status s = check_setting(f, "strategy", "strategy", method.strategy); !s.is_ok()) return s;
     if (Status s = read_integer_list(f, "sizes", method.sizes, 1, false); !s.is_ok()) return s;
-    method.replan = "pp";
+    // A strategy's own replan solver (ori-nns: PBS), as `lnslab solve` applies it.
+    const StrategyEntry* strategy = find_strategy(method.strategy);
+    method.replan = strategy != nullptr && !strategy->default_replanner.empty() ? std::string(strategy->default_replanner) : "pp";
     if (Status s = read_string(f, "replan", method.replan); !s.is_ok()) return s;
     if (Status s = check_setting(f, "replan", "replan", method.replan); !s.is_ok()) return s;
     method.options = plan_options;

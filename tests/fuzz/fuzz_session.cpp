@@ -56,7 +56,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     config.seed = in.next();
     config.initial_solver = std::string(in.pick(initial_solver_registry()).name);
     config.initial_time_limit = 0.05;
-    const StrategyEntry& strategy = in.pick(strategy_registry());
+    std::vector<StrategyEntry> strategies;
+    for (const StrategyEntry& e : strategy_registry()) {
+        if (strategy_available(e, nullptr)) strategies.push_back(e);
+    }
+    const StrategyEntry strategy = in.pick(std::span<const StrategyEntry>(strategies));
     config.lns.strategy = std::string(strategy.name);
     config.lns.options = testing::strategy_options(strategy, *session.instance());
     config.lns.replanner = std::string(in.pick(replanner_registry()).name);

@@ -78,7 +78,7 @@ test('a strategy with options gets a form for them, carried into the link and th
   await page.dispatchEvent(`#option-${adaptive.options[0]}`, 'change');
   assert.match(await page.textContent('#native-command'), new RegExp(`--strategy adaptive .*--${adaptive.options[0]} 0\\.05$`));
   assert.match(await page.evaluate(() => location.hash), new RegExp(`&opt\\.${adaptive.options[0]}=0\\.05`));
-  for (const entry of registries.strategies) {
+  for (const entry of registries.strategies.filter((e) => !e.neural)) {
     await page.selectOption('#strategy', entry.name);
     const names = await page.$$eval('#part-options input, #part-options select', (cs) => cs.map((c) => c.name));
     assert.deepEqual(names.filter((n) => entry.options.includes(n)), entry.options, entry.name);

@@ -95,7 +95,8 @@ test('the native command carries the options of each part, and the CLI accepts t
     return file;
   };
   for (const [part, entries] of Object.entries(parts)) {
-    for (const entry of entries.filter((e) => e.options.length > 0)) {
+    // Neural strategies are native-only: the page never offers them.
+    for (const entry of entries.filter((e) => e.options.length > 0 && !e.neural)) {
       // Text options (e.g. a model file's contents) have no default worth passing on.
       const options = Object.fromEntries(entry.options.filter((name) => parameters.get(name).type !== 'text')
         .map((name) => [name, parameters.get(name).default]));

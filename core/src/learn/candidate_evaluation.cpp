@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "replan/pbs_replanner.hpp"
 #include "replan/prioritized_replanner.hpp"
 #include "search/loaded_solution.hpp"
 
@@ -12,6 +13,16 @@ namespace {
 // No cost bound: a run plans every agent, however long its path (the reference plans in full
 // and compares afterwards), so worse results are measured too.
 constexpr std::int64_t kUnbounded = std::numeric_limits<std::int64_t>::max() / 4;
+
+// The labelling replanner: PP, or PBS as PBS-LNS (and so Yan & Wu) run it, bounded by the run's
+// deadline alone.
+std::unique_ptr<Replanner> label_replanner(const Instance& instance, Rng& rng, LabelReplanner replanner,
+                                           double run_time_cap) {
+    if (replanner == LabelReplanner::kPbs) {
+        return std::make_unique<PbsReplanner>(instance, PbsOptions{std::numeric_limits<int>::max(), run_time_cap, false});
+    }
+    return std::make_unique<PrioritizedReplanner>(instance, rng);
+}
 
 }  // namespace
 
@@ -48,11 +59,11 @@ void SearchState::replace(std::span<const int> agents, std::span<const Path> pat
 }
 
 CandidateEvaluator::CandidateEvaluator(const Instance& instance, int runs, double run_time_cap, const Clock& clock,
-                                       Rng& rng)
+                                       Rng& rng, LabelReplanner replanner)
     : clock_(clock),
-      runs_(runs),
+      runs_(replanner == LabelReplanner::kPbs ? 1 : runs),
       run_time_cap_(run_time_cap),
-      planner_(std::make_unique<PrioritizedReplanner>(instance, rng)) {}
+      planner_(label_replanner(instance, rng, replanner, run_time_cap)) {}
 
 CandidateEvaluator::~CandidateEvaluator() = default;
 

@@ -4,8 +4,8 @@
 
 namespace lnslab {
 
-RankedStrategy::RankedStrategy(CandidateProposer proposer, const Clock* clock)
-    : proposer_(std::move(proposer)), clock_(clock) {}
+RankedStrategy::RankedStrategy(CandidateProposer proposer, const Clock* clock, RankedLimits limits)
+    : proposer_(std::move(proposer)), clock_(clock), limits_(limits) {}
 
 bool RankedStrategy::select(const SearchView& view, int size, Rng& rng, std::vector<int>& agents) {
     (void)size;  // sizes come from the candidate source
@@ -17,8 +17,9 @@ bool RankedStrategy::select(const SearchView& view, int size, Rng& rng, std::vec
     if (candidates_.empty()) return false;
     const double began = clock_ != nullptr ? clock_->now_seconds() : 0.0;
     scores_.resize(static_cast<std::size_t>(candidates_.size()));
-    score(view, candidates_, scores_);
+    score(view, candidates_, rng, scores_);
     order_by_score(scores_, order_);
+    if (static_cast<int>(order_.size()) > limits_.offered) order_.resize(static_cast<std::size_t>(limits_.offered));
     if (clock_ != nullptr) prediction_seconds_ = clock_->now_seconds() - began;
     offer(agents);
     return true;
@@ -34,6 +35,11 @@ void RankedStrategy::offer(std::vector<int>& agents) {
     const std::span<const int> chosen = candidates_.agents(order_[static_cast<std::size_t>(next_)]);
     agents.assign(chosen.begin(), chosen.end());
     ++next_;
+}
+
+std::span<const int> RankedStrategy::last_offered() const {
+    if (next_ == 0) return {};
+    return candidates_.agents(order_[static_cast<std::size_t>(next_ - 1)]);
 }
 
 std::string_view RankedStrategy::last_choice() const {

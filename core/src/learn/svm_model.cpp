@@ -1,14 +1,15 @@
 #include "lnslab/learn/svm_model.hpp"
 
-#include <cmath>
-#include <cstdio>
-
-#include "io/json_reader.hpp"
+#include "learn/model_json.hpp"
 #include "lnslab/learn/svm_features.hpp"
 
 namespace lnslab {
 
 namespace {
+
+using model_json::kMaxWhole;
+using model_json::number_text;
+using model_json::Reader;
 
 constexpr std::string_view kFormat = "lnslab-svm-model";
 constexpr std::string_view kNormalisation = "per-query min-max";
@@ -17,62 +18,6 @@ constexpr std::pair<SvmSetting, std::string_view> kSettings[] = {
     {SvmSetting::kUnified, "unified"},
     {SvmSetting::kOri, "ori"},
 };
-
-std::string number_text(double x) {
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, "%.17g", x);
-    return buffer;
-}
-
-std::string hex64(std::uint64_t x) {
-    char buffer[20];
-    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(x));
-    return buffer;
-}
-
-// Reads members of one JSON object, remembering the first problem as "<where>: ...".
-class Reader {
-public:
-    Reader(const json::Value& object, std::string where) : object_(object), where_(std::move(where)) {}
-
-    const json::Value* member(std::string_view key, json::Value::Kind kind, std::string_view what) {
-        const json::Value* v = object_.find(key);
-        if (v == nullptr) return fail("\"" + std::string(key) + "\" is missing");
-        if (v->kind != kind) return fail("\"" + std::string(key) + "\" must be " + std::string(what));
-        return v;
-    }
-    std::string text(std::string_view key) {
-        const json::Value* v = member(key, json::Value::Kind::kString, "a string");
-        return v != nullptr ? v->text : std::string();
-    }
-    double real(std::string_view key) {
-        const json::Value* v = member(key, json::Value::Kind::kNumber, "a number");
-        return v != nullptr ? v->number : 0.0;
-    }
-    std::int64_t integer(std::string_view key, double low, double high) {
-        const json::Value* v = member(key, json::Value::Kind::kNumber, "a whole number");
-        if (v == nullptr) return 0;
-        if (!v->is_integer() || v->number < low || v->number > high) {
-            fail("\"" + std::string(key) + "\" must be a whole number in [" + number_text(low) + ", " +
-                 number_text(high) + "], got " + number_text(v->number));
-            return 0;
-        }
-        return static_cast<std::int64_t>(v->number);
-    }
-    std::nullptr_t fail(std::string message) {
-        if (error_.empty()) error_ = where_ + message;
-        return nullptr;
-    }
-    bool ok() const { return error_.empty(); }
-    const std::string& error() const { return error_; }
-
-private:
-    const json::Value& object_;
-    std::string where_;
-    std::string error_;
-};
-
-constexpr double kMaxWhole = 9007199254740992.0;
 
 }  // namespace
 
@@ -84,15 +29,6 @@ std::string_view svm_setting_name(SvmSetting setting) {
 }
 
 CandidateSource ori_candidate_source() { return {{"random-walk", "intersection"}, 5, 16, 20}; }
-
-MapIdentity MapIdentity::of(const Grid& grid, std::string name) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a
-    for (const std::uint8_t cell : grid.passability()) {
-        hash ^= cell;
-        hash *= 0x100000001b3ULL;
-    }
-    return {std::move(name), grid.width(), grid.height(), grid.free_cell_count(), hash};
-}
 
 Result<SvmModel> parse_svm_model(std::string_view text) {
     Result<json::Value> parsed = json::parse(text);
@@ -144,39 +80,9 @@ Result<SvmModel> parse_svm_model(std::string_view text) {
 
     Reader t(*training, "training: ");
     SvmTraining& m = model.training;
-    m.map.name = t.text("map");
-    m.map.width = static_cast<int>(t.integer("map_width", 1, 1e9));
-    m.map.height = static_cast<int>(t.integer("map_height", 1, 1e9));
-    m.map.free_cells = static_cast<int>(t.integer("map_free_cells", 0, 1e18));
-    const std::string hash = t.text("map_hash");
-    if (t.ok()) {
-        std::uint64_t h = 0;
-        bool hex = hash.size() == 16;
-        for (const char c : hash) {
-            const bool digit = c >= '0' && c <= '9';
-            const bool letter = c >= 'a' && c <= 'f';
-            hex = hex && (digit || letter);
-            h = h * 16 + static_cast<std::uint64_t>(digit ? c - '0' : c - 'a' + 10);
-        }
-        if (!hex) t.fail("\"map_hash\" must be 16 lower-case hex digits");
-        m.map.hash = h;
-    }
+    model_json::read_map(t, m.map);
     m.agents = static_cast<int>(t.integer("agents", 1, 1e9));
-    const json::Value* strategies = t.member("base_strategies", json::Value::Kind::kArray, "an array of strategy names");
-    if (strategies != nullptr) {
-        for (const json::Value& s : strategies->items) {
-            if (s.kind != json::Value::Kind::kString) {
-                t.fail("\"base_strategies\" must hold strategy names");
-                break;
-            }
-            m.source.strategies.push_back(s.text);
-        }
-        if (t.ok() && m.source.strategies.empty()) t.fail("\"base_strategies\" is empty");
-    }
-    m.source.min_size = static_cast<int>(t.integer("min_size", 1, 1e6));
-    m.source.max_size = static_cast<int>(t.integer("max_size", 1, 1e6));
-    if (t.ok() && m.source.min_size > m.source.max_size) t.fail("\"min_size\" exceeds \"max_size\"");
-    m.source.count = static_cast<int>(t.integer("candidates", 1, 1e6));
+    model_json::read_source(t, m.source);
     m.runs = static_cast<int>(t.integer("runs", 1, 1e6));
     m.scenes = static_cast<int>(t.integer("scenes", 1, 1e6));
     m.validation_scenes = static_cast<int>(t.integer("validation_scenes", 0, 1e6));
@@ -212,18 +118,9 @@ std::string write_svm_model(const SvmModel& model) {
     }
     out += "],\n";
     out += "  \"training\": {\n";
-    out += "    \"map\": " + json::quote(m.map.name) + ",\n";
-    out += "    \"map_width\": " + std::to_string(m.map.width) + ",\n";
-    out += "    \"map_height\": " + std::to_string(m.map.height) + ",\n";
-    out += "    \"map_free_cells\": " + std::to_string(m.map.free_cells) + ",\n";
-    out += "    \"map_hash\": " + json::quote(hex64(m.map.hash)) + ",\n";
+    out += model_json::write_map(m.map, "    ");
     out += "    \"agents\": " + std::to_string(m.agents) + ",\n";
-    out += "    \"base_strategies\": [";
-    for (std::size_t i = 0; i < m.source.strategies.size(); ++i) out += (i == 0 ? "" : ", ") + json::quote(m.source.strategies[i]);
-    out += "],\n";
-    out += "    \"min_size\": " + std::to_string(m.source.min_size) + ",\n";
-    out += "    \"max_size\": " + std::to_string(m.source.max_size) + ",\n";
-    out += "    \"candidates\": " + std::to_string(m.source.count) + ",\n";
+    out += model_json::write_source(m.source, "    ");
     out += "    \"runs\": " + std::to_string(m.runs) + ",\n";
     out += "    \"scenes\": " + std::to_string(m.scenes) + ",\n";
     out += "    \"validation_scenes\": " + std::to_string(m.validation_scenes) + ",\n";
@@ -237,21 +134,6 @@ std::string write_svm_model(const SvmModel& model) {
     out += "    \"command\": " + json::quote(m.command) + "\n";
     out += "  }\n}\n";
     return out;
-}
-
-Status check_model_map(const SvmModel& model, const Grid& grid) {
-    const MapIdentity& trained = model.training.map;
-    const MapIdentity here = MapIdentity::of(grid, "");
-    const std::string size = std::to_string(trained.width) + "x" + std::to_string(trained.height);
-    if (trained.width != here.width || trained.height != here.height) {
-        return Status::error("the model was trained on map '" + trained.name + "' (" + size + "), not on this " +
-                             std::to_string(here.width) + "x" + std::to_string(here.height) + " map");
-    }
-    if (trained.free_cells != here.free_cells || trained.hash != here.hash) {
-        return Status::error("the model was trained on map '" + trained.name + "' (" + size +
-                             "), whose obstacles differ from this map's");
-    }
-    return Status::ok();
 }
 
 double svm_score(std::span<const double> weights, std::span<const double> features) {

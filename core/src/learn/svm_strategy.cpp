@@ -24,7 +24,7 @@ Result<std::unique_ptr<NeighborhoodStrategy>> SvmStrategy::make(const StrategyCo
         return Status::error("model: it was trained in the \"" + std::string(svm_setting_name(model.value().setting)) +
                              "\" setting, for --strategy " + std::string(other) + ", not " + std::string(name));
     }
-    if (Status s = check_model_map(model.value(), context.instance.grid()); !s.is_ok()) {
+    if (Status s = check_map_identity(model.value().training.map, context.instance.grid()); !s.is_ok()) {
         return Status::error("model: " + s.message());
     }
     CandidateSource source = model.value().training.source;
@@ -38,7 +38,8 @@ Result<std::unique_ptr<NeighborhoodStrategy>> SvmStrategy::make(const StrategyCo
 SvmStrategy::SvmStrategy(const Instance& instance, SvmModel model, CandidateProposer proposer, const Clock* clock)
     : RankedStrategy(std::move(proposer), clock), model_(std::move(model)), features_(instance) {}
 
-void SvmStrategy::score(const SearchView& view, const CandidateSet& candidates, std::span<double> scores) {
+void SvmStrategy::score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) {
+    (void)rng;  // the ranking is a function of the state
     if (view.version != features_version_) {
         features_.compute(view.solution);
         features_version_ = view.version;

@@ -18,8 +18,7 @@ namespace lnslab {
 
 /// The options of svm and ori-svm.
 inline constexpr OptionSpec kSvmOptions[] = {
-    {kModelOption, OptionType::kText, "",
-     "SVM: the trained model, from lnslab train svm (the command line's default: maps/models/<map>-<strategy>.json)"},
+    kModelOptionSpec,
     {"svm-candidates", OptionType::kInteger, "20", "SVM: candidate neighborhoods proposed and ranked per iteration", 1.0,
      1000.0},
 };
@@ -36,7 +35,7 @@ public:
 
 private:
     static Result<std::unique_ptr<NeighborhoodStrategy>> make(const StrategyContext& context, SvmSetting setting);
-    void score(const SearchView& view, const CandidateSet& candidates, std::span<double> scores) override;
+    void score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) override;
 
     SvmModel model_;
     AgentFeatures features_;

@@ -67,7 +67,7 @@ Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution init
     }
     std::unique_ptr<Lns> lns(new Lns(instance, std::move(initial), options, clock));
     Result<std::unique_ptr<NeighborhoodStrategy>> strategy =
-        make_strategy(options.strategy, instance, options.options, &clock);
+        make_strategy(options.strategy, instance, options.options, &clock, options.neural_runtime);
     if (!strategy.is_ok()) return strategy.status();
     Result<std::unique_ptr<Replanner>> replanner = make_replanner(options.replanner, instance, lns->rng_, options.options);
     if (!replanner.is_ok()) return replanner.status();

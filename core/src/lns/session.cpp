@@ -37,7 +37,7 @@ Status Session::configure(const SessionConfig& config) {
     // checked against the loaded instance now, before an initial solver runs for nothing.
     if (instance_) {
         Result<std::unique_ptr<NeighborhoodStrategy>> strategy =
-            make_strategy(config.lns.strategy, *instance_, config.lns.options);
+            make_strategy(config.lns.strategy, *instance_, config.lns.options, nullptr, config.lns.neural_runtime);
         if (!strategy.is_ok()) return strategy.status();
     }
     config_ = config;

@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "base/name_table.hpp"
+#include "learn/nns_strategy.hpp"
 #include "learn/svm_strategy.hpp"
 #include "neighborhood/adaptive.hpp"
 #include "neighborhood/address.hpp"
@@ -57,6 +58,10 @@ const StrategyEntry kStrategies[] = {
      kSvmOptions, SvmStrategy::make_unified, true, true},
     {"ori-svm", "SVM-LNS in Huang et al.'s setting: ranks candidates of random-walk or intersection, sizes 5-16",
      kSvmOptions, SvmStrategy::make_ori, true, true},
+    {"nns", "Neural-LNS (Yan & Wu 2024): a trained network ranks 100 candidates of its base strategy and size",
+     kNnsOptions, NnsStrategy::make_unified, true, true, true},
+    {"ori-nns", "Neural-LNS in Yan & Wu's setting: random or random-walk candidates of a fixed size, PBS replans",
+     kNnsOptions, NnsStrategy::make_ori, true, true, true, "pbs"},
 };
 
 }  // namespace
@@ -66,11 +71,12 @@ std::span<const StrategyEntry> strategy_registry() { return kStrategies; }
 const StrategyEntry* find_strategy(std::string_view name) { return find_named<StrategyEntry>(kStrategies, name); }
 
 Result<std::unique_ptr<NeighborhoodStrategy>> make_strategy(std::string_view name, const Instance& instance,
-                                                            const OptionValues& values, const Clock* clock) {
+                                                            const OptionValues& values, const Clock* clock,
+                                                            const NeuralRuntime* neural) {
     const StrategyEntry* entry = find_strategy(name);
     if (entry == nullptr) return Status::error("unknown strategy '" + text::printable_excerpt(name) + "'");
     const OptionReader reader(entry->options, values);
-    return entry->make(StrategyContext{instance, reader, clock});
+    return entry->make(StrategyContext{instance, reader, clock, neural});
 }
 
 }  // namespace lnslab

@@ -53,17 +53,25 @@ private:
     std::uint64_t version_ = 0;
 };
 
-/// Replans candidates to measure them (the reference's runPP). For each candidate: its paths are
-/// removed, then planned `runs` times by prioritized planning in a fresh random order with no cost
-/// bound, each run capped at `run_time_cap` seconds; a complete run improves the candidate by
-/// (old cost - new cost), which is negative when it is worse; a failed run (no path, or out of
-/// time) counts 0. The candidate's improvement is the mean over its runs. Every run is undone and
-/// the old paths put back, so the state is bit for bit what it was.
+/// Which replan solver labels candidates.
+enum class LabelReplanner {
+    kPp,   ///< prioritized planning, `runs` times in fresh random orders (the reference's runPP)
+    kPbs,  ///< PBS once, as PBS-LNS runs it (no node limit, no pruning): Ori-NNS's labels
+};
+
+/// Replans candidates to measure them. For each candidate: its paths are removed, then planned
+/// with no cost bound, each run capped at `run_time_cap` seconds: by prioritized planning `runs`
+/// times in a fresh random order, or by PBS once (it draws nothing, so `runs` does not apply). A
+/// complete run improves the candidate by (old cost - new cost), which is negative when it is
+/// worse; a failed run (no path, or out of time) counts 0. The candidate's improvement is the
+/// mean over its runs. Every run is undone and the old paths put back, so the state is bit for
+/// bit what it was.
 class CandidateEvaluator {
 public:
     /// An evaluator for `instance`, drawing priority orders from `rng` and reading `clock` (all
-    /// kept by reference). `runs` >= 1.
-    CandidateEvaluator(const Instance& instance, int runs, double run_time_cap, const Clock& clock, Rng& rng);
+    /// kept by reference), labelling with `replanner`. `runs` >= 1.
+    CandidateEvaluator(const Instance& instance, int runs, double run_time_cap, const Clock& clock, Rng& rng,
+                       LabelReplanner replanner = LabelReplanner::kPp);
     ~CandidateEvaluator();
 
     /// Measures every candidate of `set` on `state`; improvements[k] is candidate k's (resized).

@@ -23,6 +23,7 @@
 
 #include "lnslab/base/status.hpp"
 #include "lnslab/learn/candidates.hpp"
+#include "lnslab/learn/map_identity.hpp"
 #include "lnslab/search/grid.hpp"
 
 namespace lnslab {
@@ -40,18 +41,6 @@ std::string_view svm_setting_name(SvmSetting setting);
 /// The candidate source of Huang et al.'s setting: random-walk or intersection with equal
 /// probability, sizes uniform in [5, 16], 20 candidates.
 CandidateSource ori_candidate_source();
-
-/// What identifies a map without its file: size, free cells and a hash of the obstacle layout.
-struct MapIdentity {
-    std::string name;  ///< file name without extension, e.g. "den520d"
-    int width = 0;
-    int height = 0;
-    int free_cells = 0;
-    std::uint64_t hash = 0;  ///< 64-bit FNV-1a of the row-major passability flags
-
-    /// The identity of `grid`, called `name`.
-    static MapIdentity of(const Grid& grid, std::string name);
-};
 
 /// Where and how a model was trained.
 struct SvmTraining {
@@ -85,10 +74,6 @@ Result<SvmModel> parse_svm_model(std::string_view text);
 
 /// `model` as JSON text that parse_svm_model() reads back exactly (numbers in 17 digits).
 std::string write_svm_model(const SvmModel& model);
-
-/// OK when `model` was trained on `grid`'s map (same size and obstacles), else a message naming
-/// the model's map and what differs.
-Status check_model_map(const SvmModel& model, const Grid& grid);
 
 /// The model's score of one row of normalised features: the dot product with its weights.
 double svm_score(std::span<const double> weights, std::span<const double> features);

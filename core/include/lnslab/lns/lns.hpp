@@ -25,6 +25,8 @@
 
 namespace lnslab {
 
+class NeuralRuntime;
+
 /// When a replanned neighborhood replaces the old paths.
 enum class Acceptance {
     kStrict,        ///< new sum of costs < old (every published anytime LNS loop)
@@ -51,6 +53,9 @@ struct LnsOptions {
     /// Options of the strategy, the replan solver and (in a SessionConfig) the initial solver,
     /// by name; unset ones take the defaults their registry rows declare.
     OptionValues options;
+    /// The network library neural strategies (nns, ori-nns) score with; not owned, and must
+    /// outlive the search. Null: none (the WebAssembly build), so those strategies fail.
+    const NeuralRuntime* neural_runtime = nullptr;
 };
 
 /// What one iteration did.

@@ -16,6 +16,8 @@
 
 namespace lnslab {
 
+class NeuralRuntime;
+
 /// What a strategy is made from.
 struct StrategyContext {
     const Instance& instance;     ///< kept by reference by the strategy
@@ -23,6 +25,9 @@ struct StrategyContext {
     /// The search's clock, for strategies that report how their selection time splits (kept by
     /// reference; null: not measured). Never let it steer a choice: equal seeds give equal runs.
     const Clock* clock = nullptr;
+    /// The neural network library that neural strategies (Neural-LNS) score with (kept by
+    /// reference; null: none, as in the WebAssembly build).
+    const NeuralRuntime* neural = nullptr;
 };
 
 /// One registered strategy.
@@ -37,22 +42,43 @@ struct StrategyEntry {
     /// True when it ranks candidates with a trained model, given as the text of its "model"
     /// option (kModelOption); front ends read the model file.
     bool learned = false;
+    /// True when it needs a NeuralRuntime (StrategyContext::neural), which only the native
+    /// command line gives.
+    bool neural = false;
+    /// The replan solver its setting uses when the user names none (empty: the usual default),
+    /// e.g. "pbs" for ori-nns (Yan & Wu replan with PBS). Front ends apply it.
+    std::string_view default_replanner = {};
 };
 
 /// The option holding a learned strategy's model, as JSON text.
 inline constexpr std::string_view kModelOption = "model";
 
+/// The declaration of kModelOption, shared by every learned strategy.
+inline constexpr OptionSpec kModelOptionSpec{
+    kModelOption, OptionType::kText, "",
+    "learned strategies: the trained model, from lnslab train svm or train nns (the command line's default: "
+    "maps/models/<map>-<strategy>.json)"};
+
 /// Every strategy, in the order front ends list them.
 std::span<const StrategyEntry> strategy_registry();
+
+/// True when `entry` can be made with `runtime` (null: none). Neural rows cannot be made without
+/// one, so every loop over the registry where no runtime exists (the WebAssembly build, the
+/// core's tests, checks and benchmarks) skips the rows this rejects.
+inline bool strategy_available(const StrategyEntry& entry, const NeuralRuntime* runtime) {
+    return !entry.neural || runtime != nullptr;
+}
 
 /// The strategy named `name`, or null.
 const StrategyEntry* find_strategy(std::string_view name);
 
 /// A new strategy named `name` for `instance` with option values `values` (the rest default),
-/// timing its phases on `clock` if given; fails for an unknown name or options that do not fit
-/// (e.g. a learned strategy's model that is missing, malformed or made for another map).
+/// timing its phases on `clock` if given and scoring neural ones with `neural` (kept by
+/// reference); fails for an unknown name or options that do not fit (e.g. a learned strategy's
+/// model that is missing, malformed or made for another map, or a neural one without a runtime).
 Result<std::unique_ptr<NeighborhoodStrategy>> make_strategy(std::string_view name, const Instance& instance,
                                                             const OptionValues& values = {},
-                                                            const Clock* clock = nullptr);
+                                                            const Clock* clock = nullptr,
+                                                            const NeuralRuntime* neural = nullptr);
 
 }  // namespace lnslab

@@ -1,0 +1,172 @@
+#include "lnslab/learn/nns_model.hpp"
+
+#include "base/name_table.hpp"
+#include "learn/model_json.hpp"
+
+namespace lnslab {
+
+namespace {
+
+using model_json::kMaxWhole;
+using model_json::number_text;
+using model_json::Reader;
+
+constexpr std::string_view kFormat = "lnslab-nns-model";
+
+constexpr std::pair<NnsSetting, std::string_view> kSettings[] = {
+    {NnsSetting::kUnified, "unified"},
+    {NnsSetting::kOri, "ori"},
+};
+
+constexpr std::pair<NnsDiversity, std::string_view> kDiversities[] = {
+    {NnsDiversity::kAtMost, "at-most"},
+    {NnsDiversity::kBelow, "below"},
+};
+
+void read_pooling(Reader& top, NnsPooling& pooling) {
+    const json::Value* object = top.member("pooling", json::Value::Kind::kObject, "an object");
+    if (object == nullptr) return;
+    Reader p(*object, "pooling: ");
+    pooling.space = static_cast<int>(p.integer("space", 1, 1024));
+    pooling.time = static_cast<int>(p.integer("time", 1, 1024));
+    pooling.cutoff = static_cast<int>(p.integer("cutoff", 1, 1e6));
+    if (!p.ok()) top.fail(p.error());
+}
+
+void read_widths(Reader& top, std::vector<int>& widths) {
+    const json::Value* list = top.member("widths", json::Value::Kind::kArray, "an array of whole numbers");
+    if (list == nullptr) return;
+    widths.clear();
+    for (const json::Value& w : list->items) {
+        if (w.kind != json::Value::Kind::kNumber || !w.is_integer() || w.number < 1 || w.number > 65536) {
+            top.fail("\"widths\" must hold whole numbers in [1, 65536]");
+            return;
+        }
+        widths.push_back(static_cast<int>(w.number));
+    }
+    if (widths.size() < 2) {
+        top.fail("\"widths\" must hold the embedding's width and at least one stage's");
+    } else if (widths[0] % 2 != 0) {
+        top.fail("\"widths\" must start with an even embedding width (half for the current paths, half for the shortest)");
+    }
+}
+
+}  // namespace
+
+std::string_view nns_setting_name(NnsSetting setting) { return name_in<NnsSetting>(kSettings, setting); }
+
+CandidateSource ori_nns_candidate_source(std::string_view map_name) {
+    if (map_name == "empty-32-32") return {{"random"}, 50, 50, 100};
+    if (map_name == "ost003d") return {{"random-walk"}, 10, 10, 100};
+    return {{"random-walk"}, 25, 25, 100};
+}
+
+Result<NnsModel> parse_nns_model(std::string_view text) {
+    Result<json::Value> parsed = json::parse(text);
+    if (!parsed.is_ok()) return Status::error("not JSON: " + parsed.message());
+    const json::Value& root = parsed.value();
+    const json::Value* format = root.kind == json::Value::Kind::kObject ? root.find("format") : nullptr;
+    if (format == nullptr || format->kind != json::Value::Kind::kString || format->text != kFormat) {
+        return Status::error("not an lnslab NNS model (it has no \"format\": \"" + std::string(kFormat) + "\")");
+    }
+    Reader top(root, "");
+    const std::int64_t version = top.integer("version", 0, kMaxWhole);
+    if (top.ok() && version != kNnsModelVersion) {
+        return Status::error("model format version " + std::to_string(version) +
+                             " is not supported (this lnslab reads version " + std::to_string(kNnsModelVersion) + ")");
+    }
+    NnsModel model;
+    const std::string setting = top.text("setting");
+    if (const auto named = kind_named<NnsSetting>(kSettings, setting)) {
+        model.setting = *named;
+    } else if (top.ok()) {
+        top.fail("\"setting\" must be \"unified\" or \"ori\", got \"" + setting + "\"");
+    }
+    model.weights_file = top.text("weights_file");
+    if (top.ok() && (model.weights_file.empty() || model.weights_file.find_first_of("/\\") != std::string::npos)) {
+        top.fail("\"weights_file\" must name a file beside the sidecar (no folders), got \"" + model.weights_file + "\"");
+    }
+    read_pooling(top, model.pooling);
+    read_widths(top, model.widths);
+    model.heads = static_cast<int>(top.integer("heads", 1, 64));
+    for (std::size_t i = 1; top.ok() && i < model.widths.size(); ++i) {
+        if (model.widths[i] % model.heads != 0) {
+            top.fail("\"widths\" after the first must be multiples of \"heads\" (" + std::to_string(model.heads) +
+                     "), got " + std::to_string(model.widths[i]));
+        }
+    }
+    model.subset_layers = static_cast<int>(top.integer("subset_layers", 1, 64));
+    const std::string diversity = top.text("diversity");
+    if (const auto named = kind_named<NnsDiversity>(kDiversities, diversity)) {
+        model.diversity = *named;
+    } else if (top.ok()) {
+        top.fail("\"diversity\" must be \"at-most\" or \"below\", got \"" + diversity + "\"");
+    }
+    const json::Value* training = top.member("training", json::Value::Kind::kObject, "an object");
+    if (!top.ok()) return Status::error(top.error());
+
+    Reader t(*training, "training: ");
+    NnsTraining& m = model.training;
+    model_json::read_map(t, m.map);
+    m.agents = static_cast<int>(t.integer("agents", 1, 1e9));
+    model_json::read_source(t, m.source);
+    m.runs = static_cast<int>(t.integer("runs", 1, 1e6));
+    m.scenes = static_cast<int>(t.integer("scenes", 1, 1e6));
+    m.validation_scenes = static_cast<int>(t.integer("validation_scenes", 0, 1e6));
+    m.samples = t.integer("samples", 0, kMaxWhole);
+    m.steps = t.integer("steps", 0, kMaxWhole);
+    m.best_step = t.integer("best_step", 0, kMaxWhole);
+    if (t.ok() && m.best_step > m.steps) t.fail("\"best_step\" exceeds \"steps\"");
+    m.validation_rank = t.real("validation_rank");
+    m.seed = static_cast<std::uint64_t>(t.integer("seed", 0, kMaxWhole));
+    m.seconds = t.real("seconds");
+    m.cpu_seconds = t.real("cpu_seconds");
+    m.command = t.text("command");
+    if (!t.ok()) return Status::error(t.error());
+    if (model.setting == NnsSetting::kOri) {
+        const CandidateSource ori = ori_nns_candidate_source(m.map.name);
+        if (m.source.strategies != ori.strategies || m.source.min_size != ori.min_size || m.source.max_size != ori.max_size) {
+            return Status::error("an \"ori\" model of map '" + m.map.name + "' must be trained on candidates of " +
+                                 ori.strategies.front() + " with size " + std::to_string(ori.min_size) +
+                                 " (Yan & Wu's setting for it)");
+        }
+    }
+    return model;
+}
+
+std::string write_nns_model(const NnsModel& model) {
+    const NnsTraining& m = model.training;
+    std::string out = "{\n";
+    out += "  \"format\": " + json::quote(kFormat) + ",\n";
+    out += "  \"version\": " + std::to_string(kNnsModelVersion) + ",\n";
+    out += "  \"setting\": " + json::quote(nns_setting_name(model.setting)) + ",\n";
+    out += "  \"weights_file\": " + json::quote(model.weights_file) + ",\n";
+    out += "  \"pooling\": {\"space\": " + std::to_string(model.pooling.space) +
+           ", \"time\": " + std::to_string(model.pooling.time) + ", \"cutoff\": " + std::to_string(model.pooling.cutoff) +
+           "},\n";
+    out += "  \"widths\": [";
+    for (std::size_t i = 0; i < model.widths.size(); ++i) out += (i == 0 ? "" : ", ") + std::to_string(model.widths[i]);
+    out += "],\n";
+    out += "  \"heads\": " + std::to_string(model.heads) + ",\n";
+    out += "  \"subset_layers\": " + std::to_string(model.subset_layers) + ",\n";
+    out += "  \"diversity\": " + json::quote(name_in<NnsDiversity>(kDiversities, model.diversity)) + ",\n";
+    out += "  \"training\": {\n";
+    out += model_json::write_map(m.map, "    ");
+    out += "    \"agents\": " + std::to_string(m.agents) + ",\n";
+    out += model_json::write_source(m.source, "    ");
+    out += "    \"runs\": " + std::to_string(m.runs) + ",\n";
+    out += "    \"scenes\": " + std::to_string(m.scenes) + ",\n";
+    out += "    \"validation_scenes\": " + std::to_string(m.validation_scenes) + ",\n";
+    out += "    \"samples\": " + std::to_string(m.samples) + ",\n";
+    out += "    \"steps\": " + std::to_string(m.steps) + ",\n";
+    out += "    \"best_step\": " + std::to_string(m.best_step) + ",\n";
+    out += "    \"validation_rank\": " + number_text(m.validation_rank) + ",\n";
+    out += "    \"seed\": " + std::to_string(m.seed) + ",\n";
+    out += "    \"seconds\": " + number_text(m.seconds) + ",\n";
+    out += "    \"cpu_seconds\": " + number_text(m.cpu_seconds) + ",\n";
+    out += "    \"command\": " + json::quote(m.command) + "\n";
+    out += "  }\n}\n";
+    return out;
+}
+
+}  // namespace lnslab
