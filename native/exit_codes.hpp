@@ -7,7 +7,7 @@
 namespace lnslab::native {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitNoSolution = 1;       ///< out of time without a solution, or out of memory
+inline constexpr int kExitNoSolution = 1;       ///< out of time without a solution, out of memory, or the strategy failed
 inline constexpr int kExitUsage = 2;            ///< bad command line or bad input file
 inline constexpr int kExitInvalidSolution = 3;  ///< the validator rejected a solution (a bug)
 

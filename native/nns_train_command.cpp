@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <span>
+#include <vector>
 
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
@@ -14,6 +16,8 @@
 #include "cpu_clock.hpp"
 #include "file_io.hpp"
 #include "lnslab/learn/nns_model.hpp"
+#include "lnslab/learn/ranking.hpp"
+#include "nns/heap_reuse.hpp"
 #include "nns/nns_dataset.hpp"
 #include "nns/nns_trainer.hpp"
 #include "progress_line.hpp"
@@ -90,6 +94,31 @@ Result<std::vector<NnsDataset>> read_datasets(const std::vector<std::string>& pa
     return out;
 }
 
+// What the validation rank is to beat: the mean rank of a candidate drawn uniformly (ties share
+// the better rank, so below the middle when many candidates tie) and of the first one proposed
+// (the base strategy's own choice).
+struct BaselineRanks {
+    double uniform = 0.0;
+    double first = 0.0;
+};
+
+BaselineRanks baseline_ranks(std::span<const NnsExample> examples) {
+    BaselineRanks out;
+    if (examples.empty()) return out;
+    std::vector<double> truth;
+    for (const NnsExample& e : examples) {
+        const NnsSample& sample = *e.sample;
+        truth.assign(sample.labels.begin(), sample.labels.end());
+        double sum = 0.0;
+        for (int k = 0; k < sample.candidates(); ++k) sum += competition_rank(truth, k);
+        out.uniform += sample.candidates() > 0 ? sum / sample.candidates() : 0.0;
+        out.first += sample.candidates() > 0 ? competition_rank(truth, 0) : 0.0;
+    }
+    out.uniform /= static_cast<double>(examples.size());
+    out.first /= static_cast<double>(examples.size());
+    return out;
+}
+
 // The examples of `data`'s scenes [from, to) in the files' order of scenes.
 std::vector<NnsExample> examples_of(const std::vector<NnsDataset>& data, int from, int to) {
     std::vector<NnsExample> out;
@@ -142,6 +171,7 @@ int train_nns(const TrainNnsOptions& o) {
     const std::filesystem::path weights_path = std::filesystem::path(out).replace_extension(".pt");
     const std::filesystem::path checkpoint_path = std::filesystem::path(out).replace_extension(".ckpt");
     torch::set_num_threads(o.threads);
+    keep_freed_memory_for_reuse();
     const NnsTrainerOptions& options = o.trainer;
     if (options.widths.size() < 2) return fail_train_nns("--widths needs at least two numbers (embedding, one stage)");
     NnsTrainer trainer(header, options);
@@ -157,6 +187,11 @@ int train_nns(const TrainNnsOptions& o) {
                 validation.size(), validation_scenes, validation_scenes == 1 ? "" : "s");
     for (const int w : o.trainer.widths) std::printf(" %d", w);
     std::printf(", batch %d, lr %g\n", o.trainer.batch, o.trainer.learning_rate);
+    if (!validation.empty()) {
+        const BaselineRanks baseline = baseline_ranks(validation);
+        std::printf("validation rank to beat: %.3f for a uniformly drawn candidate, %.3f for the first one proposed\n",
+                    baseline.uniform, baseline.first);
+    }
     std::fflush(stdout);
 
     ProgressLine progress_line;

@@ -248,7 +248,15 @@ int run_solve(const SolveOptions& o) {
             return fail_input(s.message());
         }
     }
-    return violation.ok() ? kExitOk : kExitInvalidSolution;
+    if (!violation.ok()) return kExitInvalidSolution;
+    if (const Status& failure = lns.strategy_failure(); !failure.is_ok()) {
+        // The results of the iterations before the failure are written; the run is not complete.
+        std::fprintf(stderr, "lnslab: error: --strategy %s stopped after %lld iterations: %s\n",
+                     lns.options().strategy.c_str(), static_cast<long long>(lns.iterations()),
+                     printable(failure.message()).c_str());
+        return kExitNoSolution;
+    }
+    return kExitOk;
 }
 
 }  // namespace lnslab::native

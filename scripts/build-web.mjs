@@ -47,17 +47,20 @@ function collectMaps(dir, folder, defaults) {
 }
 
 // Copies the trained models of the learned strategies (maps/models/<map>-<strategy>.json) to
-// out/models and lists them, so the page can offer each on the map it was trained for.
+// out/models and lists them, so the page can offer each on the map it was trained for. Neural
+// ones (nns) are left out: the page cannot run them.
 function collectModels(strategies) {
   const dir = path.join(root, 'maps/models');
   if (!fs.existsSync(dir)) return [];
   // Longest names first: "den520d-ori-svm" is an ori-svm model, not an svm one of "den520d-ori".
-  const learned = strategies.filter((e) => e.learned).map((e) => e.name).sort((a, b) => b.length - a.length);
+  const byLength = (a, b) => b.length - a.length;
+  const learned = strategies.filter((e) => e.learned).map((e) => e.name).sort(byLength);
+  const neural = new Set(strategies.filter((e) => e.neural).map((e) => e.name));
   const entries = [];
   for (const file of fs.readdirSync(dir).filter((f) => f.endsWith('.json')).sort()) {
     const stem = file.slice(0, -'.json'.length);
     const strategy = learned.find((name) => stem.endsWith(`-${name}`));
-    if (!strategy) continue;
+    if (!strategy || neural.has(strategy)) continue;
     copyFile(path.join(dir, file), path.join(out, 'models', file));
     entries.push({ map: stem.slice(0, -(strategy.length + 1)), strategy, file: `models/${file}` });
   }

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -279,16 +278,17 @@ TEST(TorchRuntime, LoadsTheSidecarsNetworkAndScores) {
     const NnsInput input = random_input(3, rng);
     const CandidateSet candidates = candidates_of({{0}, {1, 2}, {0, 1, 2}});
     std::vector<double> scores(3);
-    scorer.value()->score(input, candidates, scores);
+    ASSERT_TRUE(scorer.value()->score(input, candidates, scores).is_ok());
     torch::NoGradGuard no_grad;
     const auto expected = to_vector(network->forward(make_batch(input, candidates)));
     for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(scores[k], static_cast<double>(expected[k]));
 
-    // An input of another map does not throw: every score is -infinity.
+    // An input of another map does not throw: LibTorch's message comes back.
     NnsInput wrong = input;
     wrong.obstacles.pop_back();
-    scorer.value()->score(wrong, candidates, scores);
-    for (double s : scores) EXPECT_EQ(s, -std::numeric_limits<double>::infinity());
+    const Status failed = scorer.value()->score(wrong, candidates, scores);
+    EXPECT_FALSE(failed.is_ok());
+    EXPECT_NE(failed.message().find("obstacle table"), std::string::npos) << failed.message();
 
     // Another pooling describes another network.
     model.pooling = {1, 1, 12};

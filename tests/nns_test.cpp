@@ -12,8 +12,10 @@
 #include "lnslab/learn/neural_runtime.hpp"
 #include "lnslab/learn/nns_input.hpp"
 #include "lnslab/learn/nns_model.hpp"
+#include "lnslab/check/validator.hpp"
 #include "lnslab/learn/ranking.hpp"
 #include "lnslab/lns/lns.hpp"
+#include "lnslab/lns/session.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lns_fixture.hpp"
 #include "test_support.hpp"
@@ -209,7 +211,7 @@ TEST(NnsModel, BadSidecarsAreRefusedWithTheirReason) {
     EXPECT_EQ(parse_nns_model(edited("[8, 8, 16, 32]", "[8, 8, 6]")).message(),
               "\"widths\" after the first must be multiples of \"heads\" (4), got 6");
     EXPECT_EQ(parse_nns_model(edited("\"below\"", "\"sometimes\"")).message(),
-              "\"diversity\" must be \"at-most\" or \"below\", got \"sometimes\"");
+              "\"diversity\" must be \"at-most\", \"below\" or \"none\", got \"sometimes\"");
     EXPECT_EQ(parse_nns_model(edited("\"den520d-nns.pt\"", "\"../den520d-nns.pt\"")).message(),
               "\"weights_file\" must name a file beside the sidecar (no folders), got \"../den520d-nns.pt\"");
     EXPECT_EQ(parse_nns_model(edited("\"setting\": \"unified\"", "\"setting\": \"ori\"")).message(),
@@ -296,6 +298,21 @@ TEST(DiversityFilter, BelowCanMaskEveryCandidateAndTheFirstIsThenTaken) {
     EXPECT_EQ(scores, (std::vector<double>{1.0, 9.0}));
 }
 
+TEST(DiversityFilter, NoneKeepsEveryCandidateAndDrawsNothing) {
+    CandidateSet set;
+    set.add(std::vector<int>{1}, "a");
+    set.add(std::vector<int>{0, 2}, "b");
+    DiversityFilter none(3, NnsDiversity::kNone);
+    none.accept(std::vector<int>{0, 2});
+    none.accept(std::vector<int>{0});
+    Rng rng(5);
+    Rng untouched(5);
+    std::vector<double> scores{1.0, 9.0};
+    none.apply(set, rng, scores);
+    EXPECT_EQ(scores, (std::vector<double>{1.0, 9.0}));
+    EXPECT_EQ(rng.next_u64(), untouched.next_u64());
+}
+
 // The planted rule the fake network scores by: the sum of the candidate's agent ids.
 double planted_score(std::span<const int> agents) {
     double sum = 0.0;
@@ -305,25 +322,31 @@ double planted_score(std::span<const int> agents) {
 
 class PlantedScorer final : public NeuralScorer {
 public:
-    explicit PlantedScorer(int* calls) : calls_(calls) {}
-    void score(const NnsInput& input, const CandidateSet& candidates, std::span<double> scores) override {
+    PlantedScorer(int* calls, int fail_from) : calls_(calls), fail_from_(fail_from) {}
+    Status score(const NnsInput& input, const CandidateSet& candidates, std::span<double> scores) override {
         ++*calls_;
+        if (fail_from_ > 0 && *calls_ >= fail_from_) return Status::error("planted failure");
         EXPECT_EQ(input.path_cells.size(), static_cast<std::size_t>(input.agents) * input.dims.steps);
         for (int k = 0; k < candidates.size(); ++k) scores[static_cast<std::size_t>(k)] = planted_score(candidates.agents(k));
+        return Status::ok();
     }
 
 private:
     int* calls_;
+    int fail_from_;
 };
 
 class FakeRuntime final : public NeuralRuntime {
 public:
     Result<std::unique_ptr<NeuralScorer>> load(const NnsModel& model, const Instance& instance) const override {
+        ++loads;
         if (!error.empty()) return Status::error(error);
         EXPECT_EQ(model.training.map.width, instance.grid().width());
-        return std::unique_ptr<NeuralScorer>(std::make_unique<PlantedScorer>(&calls));
+        return std::unique_ptr<NeuralScorer>(std::make_unique<PlantedScorer>(&calls, fail_from));
     }
     std::string error;  // when set, load() fails with it
+    int fail_from = 0;  // when positive, score() fails from this call on
+    mutable int loads = 0;
     mutable int calls = 0;
 };
 
@@ -469,16 +492,21 @@ TEST_F(NnsStrategyTest, WithoutARuntimeOrWithTheWrongModelItIsRefusedWithTheReas
     }
 }
 
-TEST_F(NnsStrategyTest, TheLoopReplansOneCandidatePerIterationWithTheRuntimeOfItsOptions) {
-    const FakeRuntime runtime;
-    testing::SteppingClock clock(1e-6);
+// 40 iterations of nns with the test model and `runtime`.
+LnsOptions nns_loop_options(const Grid& grid, const NeuralRuntime& runtime) {
     LnsOptions options;
     options.strategy = "nns";
-    options.options = nns_options("nns", nns_test_model(instance().grid(), NnsSetting::kUnified));
+    options.options = nns_options("nns", nns_test_model(grid, NnsSetting::kUnified));
     options.neural_runtime = &runtime;
     options.max_iterations = 40;
     options.seed = 6;
-    Result<std::unique_ptr<Lns>> made = Lns::create(instance(), solution(), options, clock);
+    return options;
+}
+
+TEST_F(NnsStrategyTest, TheLoopReplansOneCandidatePerIterationWithTheRuntimeOfItsOptions) {
+    const FakeRuntime runtime;
+    testing::SteppingClock clock(1e-6);
+    Result<std::unique_ptr<Lns>> made = Lns::create(instance(), solution(), nns_loop_options(instance().grid(), runtime), clock);
     ASSERT_TRUE(made.is_ok()) << made.message();
     Lns& lns = *made.value();
     while (lns.iterate()) {
@@ -489,6 +517,44 @@ TEST_F(NnsStrategyTest, TheLoopReplansOneCandidatePerIterationWithTheRuntimeOfIt
     EXPECT_EQ(lns.iterations(), 40);
     EXPECT_EQ(runtime.calls, 40);
     EXPECT_LT(lns.delay(), lns.initial_delay());
+}
+
+TEST_F(NnsStrategyTest, AScorerThatFailsStopsTheSearchWithItsMessageAndKeepsTheSolutionSoFar) {
+    FakeRuntime runtime;
+    runtime.fail_from = 4;
+    testing::SteppingClock clock(1e-6);
+    Result<std::unique_ptr<Lns>> made = Lns::create(instance(), solution(), nns_loop_options(instance().grid(), runtime), clock);
+    ASSERT_TRUE(made.is_ok()) << made.message();
+    Lns& lns = *made.value();
+    while (lns.iterate()) {
+    }
+    EXPECT_EQ(lns.stop_reason(), StopReason::kStrategyFailed);
+    EXPECT_EQ(stop_reason_name(lns.stop_reason()), "strategy failed");
+    EXPECT_EQ(lns.strategy_failure().message(), "the network failed: planted failure");
+    EXPECT_EQ(lns.iterations(), 4) << "three scored iterations, then the failed one";
+    EXPECT_EQ(runtime.calls, 4) << "no scoring after the failure";
+    EXPECT_FALSE(lns.iterate());
+    EXPECT_TRUE(validate_solution(instance(), lns.solution()).ok());
+}
+
+TEST_F(NnsStrategyTest, ASessionLoadsTheModelOnceForCheckingAndTheFirstSearchThenOnceASearch) {
+    const FakeRuntime runtime;
+    testing::SteppingClock clock(1e-6);
+    Session session(clock);
+    session.load(instance());
+    SessionConfig config;
+    config.lns.strategy = "nns";
+    config.lns.options = nns_options("nns", nns_test_model(instance().grid(), NnsSetting::kUnified));
+    config.lns.neural_runtime = &runtime;
+    config.lns.max_iterations = 3;
+    ASSERT_TRUE(session.configure(config).is_ok());
+    EXPECT_EQ(runtime.loads, 1) << "configure() checks the model against the map";
+    ASSERT_TRUE(session.start_from(solution()).is_ok());
+    EXPECT_EQ(runtime.loads, 1) << "the first search takes the strategy configure() built";
+    ASSERT_TRUE(session.step(1e9).is_ok());
+    EXPECT_EQ(session.search()->iterations(), 3);
+    ASSERT_TRUE(session.start_from(solution()).is_ok());
+    EXPECT_EQ(runtime.loads, 2) << "a new search gets a new strategy";
 }
 
 }  // namespace

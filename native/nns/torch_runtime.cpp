@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "nns/heap_reuse.hpp"
+
 namespace lnslab {
 
 namespace {
@@ -61,9 +63,9 @@ class TorchScorer final : public NeuralScorer {
 public:
     explicit TorchScorer(NnsNetwork network) : network_(std::move(network)) {}
 
-    void score(const NnsInput& input, const CandidateSet& candidates, std::span<double> scores) override {
+    Status score(const NnsInput& input, const CandidateSet& candidates, std::span<double> scores) override {
         if (candidates.empty()) {
-            return;
+            return Status::ok();
         }
         try {
             torch::NoGradGuard no_grad;
@@ -75,9 +77,9 @@ public:
                 const double v = values[0][static_cast<std::int64_t>(k)];
                 scores[k] = std::isfinite(v) ? v : -std::numeric_limits<double>::infinity();
             }
-        } catch (const std::exception&) {
-            // No candidate is preferred: the caller's diversity filter and argmax still work.
-            std::fill(scores.begin(), scores.end(), -std::numeric_limits<double>::infinity());
+            return Status::ok();
+        } catch (const std::exception& error) {
+            return Status::error(one_line(error));
         }
     }
 
@@ -143,6 +145,7 @@ Status load_nns_weights(NnsNetwork& network, const std::string& path) {
 
 TorchRuntime::TorchRuntime(std::string folder, int threads) : folder_(std::move(folder)) {
     torch::set_num_threads(std::max(1, threads));
+    keep_freed_memory_for_reuse();
 }
 
 Result<std::unique_ptr<NeuralScorer>> TorchRuntime::load(const NnsModel& model, const Instance& instance) const {

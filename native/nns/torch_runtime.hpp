@@ -32,12 +32,14 @@ Status load_nns_weights(NnsNetwork& network, const std::string& path);
 class TorchRuntime final : public NeuralRuntime {
 public:
     /// A runtime finding weights files in `folder` (the sidecar's), running LibTorch on `threads`
-    /// threads (set process-wide here: LNS is single-threaded, so 1 by default).
+    /// threads (set process-wide here: LNS is single-threaded, so 1 by default), keeping freed
+    /// memory for reuse from now on (heap_reuse.hpp).
     explicit TorchRuntime(std::string folder, int threads = 1);
 
     /// The network of `model` for `instance`'s pooled grid with the weights of its weights_file,
     /// in eval mode. Its score() runs under torch::NoGradGuard and never throws: should LibTorch
-    /// fail (it cannot for inputs of this instance), every score is -infinity.
+    /// fail, it returns LibTorch's message (the search stops with it); a non-finite output scores
+    /// -infinity.
     Result<std::unique_ptr<NeuralScorer>> load(const NnsModel& model, const Instance& instance) const override;
 
 private:

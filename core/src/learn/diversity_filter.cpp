@@ -8,7 +8,7 @@ DiversityFilter::DiversityFilter(int agents, NnsDiversity mode)
     : mode_(mode), counts_(static_cast<std::size_t>(agents), 0) {}
 
 void DiversityFilter::apply(const CandidateSet& candidates, Rng& rng, std::span<double> scores) {
-    if (candidates.empty()) return;
+    if (candidates.empty() || mode_ == NnsDiversity::kNone) return;
     sums_.resize(static_cast<std::size_t>(candidates.size()));
     for (int k = 0; k < candidates.size(); ++k) {
         std::int64_t sum = 0;

@@ -23,7 +23,8 @@ public:
 
     /// Sets the score of every masked candidate of `candidates` to -infinity. The threshold is the
     /// count of candidate rng.below(size); in `below` mode every candidate may be masked (the
-    /// loop then takes the first, as the reference's argmax does). One draw from `rng`.
+    /// loop then takes the first, as the reference's argmax does). One draw from `rng`; in `none`
+    /// mode nothing is masked and nothing drawn.
     void apply(const CandidateSet& candidates, Rng& rng, std::span<double> scores);
 
     /// Adds 1 to the count of each of `agents` (an accepted neighborhood's).

@@ -21,6 +21,7 @@ constexpr std::pair<NnsSetting, std::string_view> kSettings[] = {
 constexpr std::pair<NnsDiversity, std::string_view> kDiversities[] = {
     {NnsDiversity::kAtMost, "at-most"},
     {NnsDiversity::kBelow, "below"},
+    {NnsDiversity::kNone, "none"},
 };
 
 void read_pooling(Reader& top, NnsPooling& pooling) {
@@ -100,7 +101,7 @@ Result<NnsModel> parse_nns_model(std::string_view text) {
     if (const auto named = kind_named<NnsDiversity>(kDiversities, diversity)) {
         model.diversity = *named;
     } else if (top.ok()) {
-        top.fail("\"diversity\" must be \"at-most\" or \"below\", got \"" + diversity + "\"");
+        top.fail("\"diversity\" must be \"at-most\", \"below\" or \"none\", got \"" + diversity + "\"");
     }
     const json::Value* training = top.member("training", json::Value::Kind::kObject, "an object");
     if (!top.ok()) return Status::error(top.error());

@@ -52,13 +52,16 @@ NnsStrategy::NnsStrategy(const Instance& instance, const NnsModel& model, std::u
       input_(instance, model.pooling),
       diversity_(instance.agent_count(), model.diversity) {}
 
-void NnsStrategy::score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) {
+Status NnsStrategy::score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) {
     if (view.version != input_version_) {
         input_.set_state(view.solution);
         input_version_ = view.version;
     }
-    scorer_->score(input_.input(), candidates, scores);
+    if (Status s = scorer_->score(input_.input(), candidates, scores); !s.is_ok()) {
+        return Status::error("the network failed: " + s.message());
+    }
     diversity_.apply(candidates, rng, scores);
+    return Status::ok();
 }
 
 void NnsStrategy::observe(const NeighborhoodOutcome& outcome) {

@@ -49,7 +49,7 @@ public:
 
 private:
     static Result<std::unique_ptr<NeighborhoodStrategy>> make(const StrategyContext& context, NnsSetting setting);
-    void score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) override;
+    Status score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) override;
 
     std::unique_ptr<NeuralScorer> scorer_;
     NnsInputBuilder input_;

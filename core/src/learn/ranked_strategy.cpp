@@ -1,5 +1,7 @@
 #include "learn/ranked_strategy.hpp"
 
+#include <utility>
+
 #include "lnslab/learn/ranking.hpp"
 
 namespace lnslab {
@@ -13,11 +15,15 @@ bool RankedStrategy::select(const SearchView& view, int size, Rng& rng, std::vec
     next_ = 0;
     order_.clear();
     prediction_seconds_ = 0.0;
+    if (!failure_.is_ok()) return false;
     proposer_.propose(view, rng, candidates_);
     if (candidates_.empty()) return false;
     const double began = clock_ != nullptr ? clock_->now_seconds() : 0.0;
     scores_.resize(static_cast<std::size_t>(candidates_.size()));
-    score(view, candidates_, rng, scores_);
+    if (Status scored = score(view, candidates_, rng, scores_); !scored.is_ok()) {
+        failure_ = std::move(scored);
+        return false;
+    }
     order_by_score(scores_, order_);
     if (static_cast<int>(order_.size()) > limits_.offered) order_.resize(static_cast<std::size_t>(limits_.offered));
     if (clock_ != nullptr) prediction_seconds_ = clock_->now_seconds() - began;

@@ -40,14 +40,16 @@ public:
     std::string_view last_choice() const final;
     double replan_time_cap() const final { return limits_.replan_cap; }
     double last_prediction_seconds() const final { return prediction_seconds_; }
+    Status failure() const final { return failure_; }
 
     /// The candidates of the last select(), in proposal order (for tests).
     const CandidateSet& candidates() const { return candidates_; }
 
 protected:
-    /// Writes a score per candidate of `candidates` (higher: tried earlier) into `scores`; may
-    /// draw from `rng`, the search's stream.
-    virtual void score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) = 0;
+    /// Writes a score per candidate of `candidates` (higher: tried earlier) into `scores`, or says
+    /// why it could not (then the strategy fails, see failure()); may draw from `rng`, the
+    /// search's stream.
+    virtual Status score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) = 0;
 
     /// The agents of the candidate offered last (empty before the first offer of an iteration).
     std::span<const int> last_offered() const;
@@ -58,6 +60,7 @@ private:
     CandidateProposer proposer_;
     const Clock* clock_;
     RankedLimits limits_;
+    Status failure_ = Status::ok();  ///< the first score() that failed; select() then always fails
     CandidateSet candidates_;
     std::vector<double> scores_;
     std::vector<int> order_;

@@ -38,7 +38,7 @@ Result<std::unique_ptr<NeighborhoodStrategy>> SvmStrategy::make(const StrategyCo
 SvmStrategy::SvmStrategy(const Instance& instance, SvmModel model, CandidateProposer proposer, const Clock* clock)
     : RankedStrategy(std::move(proposer), clock), model_(std::move(model)), features_(instance) {}
 
-void SvmStrategy::score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) {
+Status SvmStrategy::score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) {
     (void)rng;  // the ranking is a function of the state
     if (view.version != features_version_) {
         features_.compute(view.solution);
@@ -54,6 +54,7 @@ void SvmStrategy::score(const SearchView& view, const CandidateSet& candidates, 
         scores[static_cast<std::size_t>(k)] =
             svm_score(model_.weights, std::span<const double>(rows_).subspan(static_cast<std::size_t>(k) * width, width));
     }
+    return Status::ok();
 }
 
 }  // namespace lnslab

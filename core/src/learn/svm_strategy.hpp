@@ -35,7 +35,7 @@ public:
 
 private:
     static Result<std::unique_ptr<NeighborhoodStrategy>> make(const StrategyContext& context, SvmSetting setting);
-    void score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) override;
+    Status score(const SearchView& view, const CandidateSet& candidates, Rng& rng, std::span<double> scores) override;
 
     SvmModel model_;
     AgentFeatures features_;

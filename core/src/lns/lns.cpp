@@ -20,6 +20,7 @@ constexpr std::pair<StopReason, std::string_view> kStopReasons[] = {
     {StopReason::kTimeLimit, "time limit"},
     {StopReason::kIterationLimit, "iteration limit"},
     {StopReason::kOptimal, "optimal"},
+    {StopReason::kStrategyFailed, "strategy failed"},
 };
 constexpr std::pair<Acceptance, std::string_view> kAcceptances[] = {
     {Acceptance::kStrict, "strict"},
@@ -56,7 +57,7 @@ Status check_lns_options(const LnsOptions& options) {
 }
 
 Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution initial, const LnsOptions& options,
-                                         const Clock& clock) {
+                                         const Clock& clock, std::unique_ptr<NeighborhoodStrategy> strategy) {
     if (Status s = check_lns_options(options); !s.is_ok()) return s;
     if (static_cast<int>(initial.size()) != instance.agent_count()) {
         return Status::error("initial solution has " + std::to_string(initial.size()) + " paths for " +
@@ -66,12 +67,15 @@ Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution init
         if (p.empty()) return Status::error("initial solution has an empty path");
     }
     std::unique_ptr<Lns> lns(new Lns(instance, std::move(initial), options, clock));
-    Result<std::unique_ptr<NeighborhoodStrategy>> strategy =
-        make_strategy(options.strategy, instance, options.options, &clock, options.neural_runtime);
-    if (!strategy.is_ok()) return strategy.status();
+    if (!strategy) {
+        Result<std::unique_ptr<NeighborhoodStrategy>> made =
+            make_strategy(options.strategy, instance, options.options, &clock, options.neural_runtime);
+        if (!made.is_ok()) return made.status();
+        strategy = std::move(made).value();
+    }
     Result<std::unique_ptr<Replanner>> replanner = make_replanner(options.replanner, instance, lns->rng_, options.options);
     if (!replanner.is_ok()) return replanner.status();
-    lns->strategy_ = std::move(strategy).value();
+    lns->strategy_ = std::move(strategy);
     lns->replanner_ = std::move(replanner).value();
     return lns;
 }
@@ -91,6 +95,7 @@ Lns::Lns(const Instance& instance, Solution initial, const LnsOptions& options, 
 }
 
 StopReason Lns::stop_reason() const {
+    if (!strategy_failure_.is_ok()) return StopReason::kStrategyFailed;
     if (delay() == 0) return StopReason::kOptimal;
     if (options_.max_iterations >= 0 && last_.index >= options_.max_iterations) return StopReason::kIterationLimit;
     if (budget_used() >= options_.time_limit) return StopReason::kTimeLimit;
@@ -136,6 +141,7 @@ bool Lns::iterate() {
     } else {
         neighborhood_.clear();
         ++failed_selections_;
+        if (!all_agents) strategy_failure_ = strategy_->failure();
     }
     const double ended = clock_.now_seconds();
 

@@ -26,6 +26,7 @@ Status Session::load(std::string_view map_text, std::string_view scenario_text, 
 
 void Session::load(Instance instance) {
     lns_.reset();
+    checked_strategy_.reset();
     initial_.reset();
     initial_stats_ = InitialSolveStats{};
     instance_ = std::move(instance);
@@ -34,12 +35,16 @@ void Session::load(Instance instance) {
 Status Session::configure(const SessionConfig& config) {
     if (Status s = check_session_config(config); !s.is_ok()) return s;
     // The strategy's options (e.g. a learned strategy's model, which must fit the map) are
-    // checked against the loaded instance now, before an initial solver runs for nothing.
+    // checked against the loaded instance now, before an initial solver runs for nothing; the
+    // strategy is kept for the next start (a model is loaded once).
+    std::unique_ptr<NeighborhoodStrategy> checked;
     if (instance_) {
         Result<std::unique_ptr<NeighborhoodStrategy>> strategy =
-            make_strategy(config.lns.strategy, *instance_, config.lns.options, nullptr, config.lns.neural_runtime);
+            make_strategy(config.lns.strategy, *instance_, config.lns.options, &clock_, config.lns.neural_runtime);
         if (!strategy.is_ok()) return strategy.status();
+        checked = std::move(strategy).value();
     }
+    checked_strategy_ = std::move(checked);
     config_ = config;
     return Status::ok();
 }
@@ -69,7 +74,8 @@ Status Session::start_from(Solution initial) {
     if (!instance_) return Status::error("no instance loaded");
     LnsOptions options = config_.lns;
     options.seed = Rng::derive_seed(config_.seed, kLnsStream);
-    Result<std::unique_ptr<Lns>> created = Lns::create(*instance_, initial, options, clock_);
+    // A strategy serves one search: the one configure() built, then new ones.
+    Result<std::unique_ptr<Lns>> created = Lns::create(*instance_, initial, options, clock_, std::move(checked_strategy_));
     if (!created.is_ok()) return created.status();
     initial_ = std::move(initial);
     lns_ = std::move(created).value();

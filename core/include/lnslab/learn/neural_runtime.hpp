@@ -20,8 +20,9 @@ class NeuralScorer {
 public:
     virtual ~NeuralScorer() = default;
     /// Writes a score per candidate of `candidates` (higher: predicted to improve more) for the
-    /// state `input` into `scores` (as long as the candidates). Never fails once loaded.
-    virtual void score(const NnsInput& input, const CandidateSet& candidates, std::span<double> scores) = 0;
+    /// state `input` into `scores` (as long as the candidates), or says why it could not (the
+    /// library failed); the search then stops with that message.
+    virtual Status score(const NnsInput& input, const CandidateSet& candidates, std::span<double> scores) = 0;
 };
 
 /// Loads networks.

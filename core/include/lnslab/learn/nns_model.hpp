@@ -9,7 +9,7 @@
 ///      "weights_file": file name beside the sidecar,
 ///      "pooling": {"space": s, "time": tau, "cutoff": c},
 ///      "widths": [w0, w1, ...], "heads": h, "subset_layers": l,
-///      "diversity": "at-most" | "below",
+///      "diversity": "at-most" | "below" | "none",
 ///      "training": {"map": name, "map_width": W, "map_height": H, "map_free_cells": F,
 ///                   "map_hash": 16 hex digits, "agents": N, "base_strategies": [names],
 ///                   "min_size": a, "max_size": b, "candidates": k, "runs": r, "scenes": s,
@@ -49,8 +49,9 @@ CandidateSource ori_nns_candidate_source(std::string_view map_name);
 
 /// Which candidates the diversity filter keeps, against a threshold drawn from the candidates'
 /// selection counts: `at-most` (<=, Yan & Wu's code) or `below` (<, the benchmark's code, which
-/// can drop every candidate and then falls back to the first one proposed).
-enum class NnsDiversity { kAtMost, kBelow };
+/// can drop every candidate and then falls back to the first one proposed); `none` keeps every
+/// candidate (an ablation: the network's argmax alone).
+enum class NnsDiversity { kAtMost, kBelow, kNone };
 
 /// Where and how a model was trained.
 struct NnsTraining {

@@ -79,16 +79,19 @@ struct IterationRecord {
 };
 
 /// Why the search ended.
-enum class StopReason { kRunning, kTimeLimit, kIterationLimit, kOptimal };
+enum class StopReason { kRunning, kTimeLimit, kIterationLimit, kOptimal, kStrategyFailed };
 
 /// An anytime LNS search over one instance.
 class Lns {
 public:
     /// Starts a search from `initial` (one valid trimmed path per agent). `instance` and `clock`
     /// are kept by reference. Fails on bad options (neighborhood size < 1, negative time limit) or
-    /// a solution of the wrong size.
+    /// a solution of the wrong size. `strategy`, when given, is the strategy options.strategy
+    /// names, built for `instance` with options.options, `clock` and options.neural_runtime and
+    /// not used yet (Session builds it once to check its options); null: built here.
     static Result<std::unique_ptr<Lns>> create(const Instance& instance, Solution initial, const LnsOptions& options,
-                                               const Clock& clock);
+                                               const Clock& clock,
+                                               std::unique_ptr<NeighborhoodStrategy> strategy = nullptr);
 
     Lns(const Lns&) = delete;
     Lns& operator=(const Lns&) = delete;
@@ -106,6 +109,9 @@ public:
     StopReason stop_reason() const;
     /// True once the search has stopped.
     bool finished() const { return stop_reason() != StopReason::kRunning; }
+    /// Why the strategy failed (its model could not score), when the stop reason is
+    /// kStrategyFailed; OK otherwise. The solution is the last one found, valid.
+    const Status& strategy_failure() const { return strategy_failure_; }
 
     /// The current solution.
     const Solution& solution() const { return solution_; }
@@ -188,6 +194,7 @@ private:
     IterationRecord last_;
     std::int64_t accepted_ = 0;
     std::int64_t failed_selections_ = 0;
+    Status strategy_failure_ = Status::ok();
     double core_time_ = 0.0;
     double selection_time_ = 0.0;
     double prediction_time_ = 0.0;

@@ -81,6 +81,7 @@ private:
     std::optional<Solution> initial_;
     InitialSolveStats initial_stats_;
     std::unique_ptr<Lns> lns_;
+    std::unique_ptr<NeighborhoodStrategy> checked_strategy_;  ///< built by configure(), unused yet
 };
 
 }  // namespace lnslab

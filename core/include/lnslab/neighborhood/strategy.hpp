@@ -15,6 +15,7 @@
 #include "lnslab/search/path.hpp"
 #include "lnslab/search/path_table.hpp"
 #include "lnslab/base/rng.hpp"
+#include "lnslab/base/status.hpp"
 
 namespace lnslab {
 
@@ -76,6 +77,10 @@ public:
     /// Seconds of the last select() spent predicting (features and model), as opposed to
     /// proposing; 0 for strategies without a model.
     virtual double last_prediction_seconds() const { return 0.0; }
+
+    /// Why the strategy cannot go on (its model failed), once select() returned false for that
+    /// reason; the search then stops. OK for every strategy that cannot fail.
+    virtual Status failure() const { return Status::ok(); }
 
     /// The arms of a strategy that learns which heuristic or size to use (empty otherwise): what
     /// the teaching view charts.
