@@ -43,13 +43,11 @@ CandidateSource unified_source(const std::string& map_name) {
     };
     static constexpr Row kRows[] = {{"random-32-32-20", "random-walk", 8}, {"warehouse-10-20-10-2-1", "random-walk", 16}};
     for (const Row& row : kRows) {
-        if (map_name == row.map) return {{row.strategy}, row.size, row.size, 100};
+        if (map_name == row.map) return {{row.strategy}, row.size, row.size, kNnsCandidates};
     }
-    return {{"random-walk-prob"}, 8, 8, 100};
+    return {{"random-walk-prob"}, 8, 8, kNnsCandidates};
 }
 
-// Yan & Wu's candidates (docs/nns.md of the benchmark): random with 50 agents on empty-32-32,
-// random-walk with 10 on ost003d, random-walk with 25 elsewhere.
 }  // namespace
 
 CLI::App& add_collect_command(CLI::App& app, CollectOptions& o) {

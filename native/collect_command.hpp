@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string>
 
+#include "lnslab/learn/nns_model.hpp"
+
 namespace CLI {
 class App;
 }
@@ -26,7 +28,7 @@ struct CollectOptions {
     std::string strategy;  ///< empty: the map's default (unified setting)
     int size = 0;          ///< 0: the map's default
     bool ori = false;
-    int candidates = 100;
+    int candidates = kNnsCandidates;
     int runs = 0;  ///< 0: 6 PP replans, 1 with --ori (PBS)
     double run_time_cap = 0.6;
     std::string out_path;

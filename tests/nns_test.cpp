@@ -383,6 +383,19 @@ OptionValues nns_options(std::string_view strategy, const std::string& model, st
     return values;
 }
 
+TEST(NnsOptions, TheCandidatesOptionDefaultsToTheReferencesCount) {
+    for (const std::string_view name : {"nns", "ori-nns"}) {
+        int found = 0;
+        for (const OptionSpec& spec : find_strategy(name)->options) {
+            if (spec.name != "nns-candidates") continue;
+            ++found;
+            EXPECT_EQ(spec.default_value, std::to_string(kNnsCandidates)) << name;
+        }
+        EXPECT_EQ(found, 1) << name;
+    }
+    EXPECT_EQ(ori_nns_candidate_source("den520d").count, kNnsCandidates);
+}
+
 class NnsStrategyTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() { fixture_ = new testing::SolvedInstance(testing::solved_random_instance(16, 10.0, 60, 21)); }

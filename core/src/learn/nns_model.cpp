@@ -57,9 +57,9 @@ void read_widths(Reader& top, std::vector<int>& widths) {
 std::string_view nns_setting_name(NnsSetting setting) { return name_in<NnsSetting>(kSettings, setting); }
 
 CandidateSource ori_nns_candidate_source(std::string_view map_name) {
-    if (map_name == "empty-32-32") return {{"random"}, 50, 50, 100};
-    if (map_name == "ost003d") return {{"random-walk"}, 10, 10, 100};
-    return {{"random-walk"}, 25, 25, 100};
+    if (map_name == "empty-32-32") return {{"random"}, 50, 50, kNnsCandidates};
+    if (map_name == "ost003d") return {{"random-walk"}, 10, 10, kNnsCandidates};
+    return {{"random-walk"}, 25, 25, kNnsCandidates};
 }
 
 Result<NnsModel> parse_nns_model(std::string_view text) {

@@ -22,6 +22,7 @@ namespace lnslab {
 /// The options of nns and ori-nns.
 inline constexpr OptionSpec kNnsOptions[] = {
     kModelOptionSpec,
+    // "100": kNnsCandidates (a default is text here; a test checks they agree).
     {"nns-candidates", OptionType::kInteger, "100", "NNS: candidate neighborhoods proposed and scored per iteration", 1.0,
      1000.0},
 };

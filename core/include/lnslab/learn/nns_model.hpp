@@ -42,9 +42,13 @@ enum class NnsSetting { kUnified, kOri };
 /// Name of a setting in sidecars: unified, ori.
 std::string_view nns_setting_name(NnsSetting setting);
 
+/// Candidates Neural-LNS proposes and scores per state (Yan & Wu's and the benchmark's 100); the
+/// nns-candidates option's default says the same.
+inline constexpr int kNnsCandidates = 100;
+
 /// The candidate source of Yan & Wu's setting on the map called `map_name`: random, size 50 on
-/// empty-32-32; random-walk, size 10 on ost003d; random-walk, size 25 on every other map; 100
-/// candidates.
+/// empty-32-32; random-walk, size 10 on ost003d; random-walk, size 25 on every other map;
+/// kNnsCandidates candidates.
 CandidateSource ori_nns_candidate_source(std::string_view map_name);
 
 /// Which candidates the diversity filter keeps, against a threshold drawn from the candidates'
