@@ -62,4 +62,50 @@ void read_source(Reader& reader, CandidateSource& source);
 /// The members read_source() reads, as write_map() writes its members.
 std::string write_source(const CandidateSource& source, std::string_view indent);
 
+// The "training" members both model kinds have (their structs name them alike): first what the
+// data was (map, agents, candidate source, runs, scenes, validation_scenes), last how the run went
+// (seed, seconds, cpu_seconds, command: the object's last member).
+
+/// Reads the leading training members into `m`.
+template <class Training>
+void read_training_data(Reader& t, Training& m) {
+    read_map(t, m.map);
+    m.agents = static_cast<int>(t.integer("agents", 1, 1e9));
+    read_source(t, m.source);
+    m.runs = static_cast<int>(t.integer("runs", 1, 1e6));
+    m.scenes = static_cast<int>(t.integer("scenes", 1, 1e6));
+    m.validation_scenes = static_cast<int>(t.integer("validation_scenes", 0, 1e6));
+}
+
+/// The members read_training_data() reads, indented for the "training" object.
+template <class Training>
+std::string write_training_data(const Training& m) {
+    std::string out = write_map(m.map, "    ");
+    out += "    \"agents\": " + std::to_string(m.agents) + ",\n";
+    out += write_source(m.source, "    ");
+    out += "    \"runs\": " + std::to_string(m.runs) + ",\n";
+    out += "    \"scenes\": " + std::to_string(m.scenes) + ",\n";
+    out += "    \"validation_scenes\": " + std::to_string(m.validation_scenes) + ",\n";
+    return out;
+}
+
+/// Reads the trailing training members into `m`.
+template <class Training>
+void read_training_run(Reader& t, Training& m) {
+    m.seed = static_cast<std::uint64_t>(t.integer("seed", 0, kMaxWhole));
+    m.seconds = t.real("seconds");
+    m.cpu_seconds = t.real("cpu_seconds");
+    m.command = t.text("command");
+}
+
+/// The members read_training_run() reads, the last without a comma.
+template <class Training>
+std::string write_training_run(const Training& m) {
+    std::string out = "    \"seed\": " + std::to_string(m.seed) + ",\n";
+    out += "    \"seconds\": " + number_text(m.seconds) + ",\n";
+    out += "    \"cpu_seconds\": " + number_text(m.cpu_seconds) + ",\n";
+    out += "    \"command\": " + json::quote(m.command) + "\n";
+    return out;
+}
+
 }  // namespace lnslab::model_json

@@ -108,21 +108,13 @@ Result<NnsModel> parse_nns_model(std::string_view text) {
 
     Reader t(*training, "training: ");
     NnsTraining& m = model.training;
-    model_json::read_map(t, m.map);
-    m.agents = static_cast<int>(t.integer("agents", 1, 1e9));
-    model_json::read_source(t, m.source);
-    m.runs = static_cast<int>(t.integer("runs", 1, 1e6));
-    m.scenes = static_cast<int>(t.integer("scenes", 1, 1e6));
-    m.validation_scenes = static_cast<int>(t.integer("validation_scenes", 0, 1e6));
+    model_json::read_training_data(t, m);
     m.samples = t.integer("samples", 0, kMaxWhole);
     m.steps = t.integer("steps", 0, kMaxWhole);
     m.best_step = t.integer("best_step", 0, kMaxWhole);
     if (t.ok() && m.best_step > m.steps) t.fail("\"best_step\" exceeds \"steps\"");
     m.validation_rank = t.real("validation_rank");
-    m.seed = static_cast<std::uint64_t>(t.integer("seed", 0, kMaxWhole));
-    m.seconds = t.real("seconds");
-    m.cpu_seconds = t.real("cpu_seconds");
-    m.command = t.text("command");
+    model_json::read_training_run(t, m);
     if (!t.ok()) return Status::error(t.error());
     if (model.setting == NnsSetting::kOri) {
         const CandidateSource ori = ori_nns_candidate_source(m.map.name);
@@ -152,20 +144,12 @@ std::string write_nns_model(const NnsModel& model) {
     out += "  \"subset_layers\": " + std::to_string(model.subset_layers) + ",\n";
     out += "  \"diversity\": " + json::quote(name_in<NnsDiversity>(kDiversities, model.diversity)) + ",\n";
     out += "  \"training\": {\n";
-    out += model_json::write_map(m.map, "    ");
-    out += "    \"agents\": " + std::to_string(m.agents) + ",\n";
-    out += model_json::write_source(m.source, "    ");
-    out += "    \"runs\": " + std::to_string(m.runs) + ",\n";
-    out += "    \"scenes\": " + std::to_string(m.scenes) + ",\n";
-    out += "    \"validation_scenes\": " + std::to_string(m.validation_scenes) + ",\n";
+    out += model_json::write_training_data(m);
     out += "    \"samples\": " + std::to_string(m.samples) + ",\n";
     out += "    \"steps\": " + std::to_string(m.steps) + ",\n";
     out += "    \"best_step\": " + std::to_string(m.best_step) + ",\n";
     out += "    \"validation_rank\": " + number_text(m.validation_rank) + ",\n";
-    out += "    \"seed\": " + std::to_string(m.seed) + ",\n";
-    out += "    \"seconds\": " + number_text(m.seconds) + ",\n";
-    out += "    \"cpu_seconds\": " + number_text(m.cpu_seconds) + ",\n";
-    out += "    \"command\": " + json::quote(m.command) + "\n";
+    out += model_json::write_training_run(m);
     out += "  }\n}\n";
     return out;
 }

@@ -80,20 +80,12 @@ Result<SvmModel> parse_svm_model(std::string_view text) {
 
     Reader t(*training, "training: ");
     SvmTraining& m = model.training;
-    model_json::read_map(t, m.map);
-    m.agents = static_cast<int>(t.integer("agents", 1, 1e9));
-    model_json::read_source(t, m.source);
-    m.runs = static_cast<int>(t.integer("runs", 1, 1e6));
-    m.scenes = static_cast<int>(t.integer("scenes", 1, 1e6));
-    m.validation_scenes = static_cast<int>(t.integer("validation_scenes", 0, 1e6));
+    model_json::read_training_data(t, m);
     m.iterations = static_cast<int>(t.integer("iterations", 1, 1e9));
     m.best_iteration = static_cast<int>(t.integer("best_iteration", 1, 1e9));
     m.validation_rank = t.real("validation_rank");
     m.c = t.real("c");
-    m.seed = static_cast<std::uint64_t>(t.integer("seed", 0, kMaxWhole));
-    m.seconds = t.real("seconds");
-    m.cpu_seconds = t.real("cpu_seconds");
-    m.command = t.text("command");
+    model_json::read_training_run(t, m);
     if (!t.ok()) return Status::error(t.error());
     if (model.setting == SvmSetting::kOri) {
         const CandidateSource ori = ori_candidate_source();
@@ -118,20 +110,12 @@ std::string write_svm_model(const SvmModel& model) {
     }
     out += "],\n";
     out += "  \"training\": {\n";
-    out += model_json::write_map(m.map, "    ");
-    out += "    \"agents\": " + std::to_string(m.agents) + ",\n";
-    out += model_json::write_source(m.source, "    ");
-    out += "    \"runs\": " + std::to_string(m.runs) + ",\n";
-    out += "    \"scenes\": " + std::to_string(m.scenes) + ",\n";
-    out += "    \"validation_scenes\": " + std::to_string(m.validation_scenes) + ",\n";
+    out += model_json::write_training_data(m);
     out += "    \"iterations\": " + std::to_string(m.iterations) + ",\n";
     out += "    \"best_iteration\": " + std::to_string(m.best_iteration) + ",\n";
     out += "    \"validation_rank\": " + number_text(m.validation_rank) + ",\n";
     out += "    \"c\": " + number_text(m.c) + ",\n";
-    out += "    \"seed\": " + std::to_string(m.seed) + ",\n";
-    out += "    \"seconds\": " + number_text(m.seconds) + ",\n";
-    out += "    \"cpu_seconds\": " + number_text(m.cpu_seconds) + ",\n";
-    out += "    \"command\": " + json::quote(m.command) + "\n";
+    out += model_json::write_training_run(m);
     out += "  }\n}\n";
     return out;
 }
