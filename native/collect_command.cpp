@@ -1,11 +1,16 @@
 #include "collect_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "cpu_clock.hpp"
 #include "exit_codes.hpp"
@@ -17,10 +22,15 @@
 #include "lnslab/learn/candidate_evaluation.hpp"
 #include "lnslab/learn/nns_input.hpp"
 #include "lnslab/learn/nns_model.hpp"
+#include "lnslab/learn/ranking.hpp"
 #include "nns/nns_dataset.hpp"
 #include "option_checks.hpp"
 #include "progress_line.hpp"
 #include "steady_clock.hpp"
+
+#ifdef LNSLAB_HAS_TORCH
+#include "nns/torch_runtime.hpp"
+#endif
 
 namespace lnslab::native {
 namespace {
@@ -46,6 +56,66 @@ CandidateSource unified_source(const std::string& map_name) {
         if (map_name == row.map) return {{row.strategy}, row.size, row.size, kNnsCandidates};
     }
     return {{"random-walk-prob"}, 8, 8, kNnsCandidates};
+}
+
+// Over the states seen, sums of the rank (1 = the best label) and of the one-replan gain
+// (CandidateEvaluator::gains) of the model's pick, of the first candidate and of a uniformly drawn
+// one: the rank is what training optimises, the gain what an LNS iteration gets.
+struct PickRanks {
+    struct Sums {
+        double rank = 0.0;
+        double gain = 0.0;
+    };
+    Sums model;
+    Sums first;
+    Sums uniform;
+    std::int64_t states = 0;
+
+    void add(std::span<const double> labels, std::span<const double> gains, int pick) {
+        model.rank += competition_rank(labels, pick);
+        model.gain += gains[static_cast<std::size_t>(pick)];
+        first.rank += competition_rank(labels, 0);
+        first.gain += gains[0];
+        const double n = static_cast<double>(labels.size());
+        for (int k = 0; k < static_cast<int>(labels.size()); ++k) {
+            uniform.rank += competition_rank(labels, k) / n;
+            uniform.gain += gains[static_cast<std::size_t>(k)] / n;
+        }
+        ++states;
+    }
+
+    std::string text() const {
+        const double n = static_cast<double>(std::max<std::int64_t>(states, 1));
+        char line[240];
+        std::snprintf(line, sizeof line,
+                      "model's pick: mean rank %.2f, one-replan gain %.2f (first candidate %.2f, %.2f; uniform %.2f, %.2f) "
+                      "over %lld states",
+                      model.rank / n, model.gain / n, first.rank / n, first.gain / n, uniform.rank / n, uniform.gain / n,
+                      static_cast<long long>(states));
+        return line;
+    }
+};
+
+// The model of --model, checked against what collect proposes.
+Result<NnsModel> read_ranked_model(const std::string& path, const NnsDatasetHeader& header, const Grid& grid) {
+    Result<std::string> text = read_text_file(path);
+    if (!text.is_ok()) return Status::error(text.message());
+    Result<NnsModel> model = parse_nns_model(text.value());
+    if (!model.is_ok()) return Status::error(path + ": " + model.message());
+    const NnsModel& m = model.value();
+    if (m.setting != header.setting) {
+        return Status::error(path + ": the model was trained in the \"" + std::string(nns_setting_name(m.setting)) +
+                             "\" setting, collect runs the \"" + std::string(nns_setting_name(header.setting)) + "\" one");
+    }
+    if (Status s = check_map_identity(m.training.map, grid); !s.is_ok()) return Status::error(path + ": " + s.message());
+    const CandidateSource& trained = m.training.source;
+    if (trained.strategies != header.source.strategies || trained.min_size != header.source.min_size ||
+        trained.max_size != header.source.max_size) {
+        return Status::error(path + ": the model ranks candidates of " + trained.strategies.front() + " M " +
+                             std::to_string(trained.min_size) + ", collect proposes " + header.source.strategies.front() +
+                             " M " + std::to_string(header.source.min_size) + " (give --strategy and --neighborhood-size)");
+    }
+    return model;
 }
 
 }  // namespace
@@ -87,6 +157,15 @@ CLI::App& add_collect_command(CLI::App& app, CollectOptions& o) {
     cmd.add_flag("--resume", o.resume,
                  "Continue --out, collected with the same options: keep its complete scenes, collect again a scene cut "
                  "short, go on up to --scenes");
+    cmd.add_option("--model", o.model_path,
+                   "A Neural-LNS model (JSON sidecar) to measure: at every state its pick (the best-scored candidate, "
+                   "without the diversity mask) is ranked among the labels, 1 = the best; the mean rank is printed per "
+                   "scene and in all, beside the first candidate's and a uniform draw's (needs LibTorch)");
+    cmd.add_option("--advance", o.advance_model,
+                   "Which candidate the state advances with: oracle (the best improving one, as the paper) or model "
+                   "(--model's pick when one of its runs improves: the states the model itself visits)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"oracle", false}, {"model", true}}))
+        ->default_str("oracle");
     return cmd;
 }
 
@@ -116,6 +195,18 @@ int run_collect(const CollectOptions& o) {
     header.replanner = o.ori ? "pbs" : "pp";
     header.runs = o.ori ? 1 : (o.runs > 0 ? o.runs : kDefaultPpRuns);
     header.run_time_cap = o.run_time_cap;
+
+    if (o.advance_model && o.model_path.empty()) return fail_collect("--advance model needs --model");
+    std::optional<NnsModel> ranked_model;
+    if (!o.model_path.empty()) {
+#ifdef LNSLAB_HAS_TORCH
+        Result<NnsModel> model = read_ranked_model(o.model_path, header, grid);
+        if (!model.is_ok()) return fail_input(model.message());
+        ranked_model = std::move(model).value();
+#else
+        return fail_collect("--model needs LibTorch, and this lnslab was built without it (LNSLAB_TORCH=OFF)");
+#endif
+    }
 
     std::optional<NnsDatasetWriter> writer;
     std::uint64_t next_seed = o.first_seed;
@@ -147,6 +238,13 @@ int run_collect(const CollectOptions& o) {
                 header.replanner.c_str(), header.runs == 1 ? "" : "s", pooling.space, pooling.time, pooling.cutoff);
     std::fflush(stdout);
 
+#ifdef LNSLAB_HAS_TORCH
+    const std::string model_folder = std::filesystem::path(o.model_path).parent_path().string();
+    const TorchRuntime runtime(model_folder.empty() ? "." : model_folder);
+#endif
+    PickRanks all_ranks;
+    std::vector<double> scores;
+    std::vector<int> order;
     ProgressLine progress;
     std::vector<double> labels;
     CandidateSet candidates;
@@ -185,6 +283,15 @@ int run_collect(const CollectOptions& o) {
         CandidateEvaluator labeller(instance, header.runs, o.run_time_cap, cpu_clock, rng,
                                     o.ori ? LabelReplanner::kPbs : LabelReplanner::kPp);
         NnsInputBuilder builder(instance, pooling);
+        std::unique_ptr<NeuralScorer> scorer;
+#ifdef LNSLAB_HAS_TORCH
+        if (ranked_model) {
+            Result<std::unique_ptr<NeuralScorer>> loaded = runtime.load(*ranked_model, instance);
+            if (!loaded.is_ok()) return fail_input(o.model_path + ": " + loaded.message());
+            scorer = std::move(loaded).value();
+        }
+#endif
+        PickRanks scene_ranks;
         const std::int64_t initial_delay = state.delay();
         if (Status s = writer->begin_scene(scene_seed, builder.input()); !s.is_ok()) return fail_input(s.message());
         current_activity() = "collecting";
@@ -203,6 +310,21 @@ int run_collect(const CollectOptions& o) {
                 return fail_input(s.message());
             }
             ++samples;
+            int pick = -1;
+            if (scorer != nullptr) {
+                scores.resize(static_cast<std::size_t>(candidates.size()));
+                if (Status s = scorer->score(builder.input(), candidates, scores); !s.is_ok()) {
+                    return fail_input(o.model_path + ": the network failed: " + s.message());
+                }
+                order_by_score(scores, order);
+                pick = order.front();
+                scene_ranks.add(labels, labeller.gains(), pick);
+                all_ranks.add(labels, labeller.gains(), pick);
+            }
+            if (o.advance_model) {
+                if (labeller.improving(pick)) labeller.apply(state, candidates, pick);
+                continue;
+            }
             // The greedy oracle step: the best improving candidate (the first on ties).
             int best = -1;
             for (int k = 0; k < candidates.size(); ++k) {
@@ -217,12 +339,14 @@ int run_collect(const CollectOptions& o) {
         std::printf("scene %d/%d (seed %llu): %d samples, delay %lld -> %lld, %s\n", scene + 1, o.scenes,
                     static_cast<unsigned long long>(scene_seed), iteration - 1, static_cast<long long>(initial_delay),
                     static_cast<long long>(state.delay()), duration_text(clock.now_seconds() - began).c_str());
+        if (scorer != nullptr) std::printf("  %s\n", scene_ranks.text().c_str());
         std::fflush(stdout);
     }
     progress.finish();
     std::printf("wrote %s: %d scene%s, %lld samples, %s\n", o.out_path.c_str(), writer->scenes(), writer->scenes() == 1 ? "" : "s",
                 static_cast<long long>(samples),
                 duration_text(clock.now_seconds() - began).c_str());
+    if (all_ranks.states > 0) std::printf("%s: %s\n", o.model_path.c_str(), all_ranks.text().c_str());
     return kExitOk;
 }
 

@@ -3,7 +3,8 @@
 // iteration proposes candidate neighborhoods, labels every one by replanning it (PP, or PBS in
 // Yan & Wu's setting), writes the state, the candidates and the labels to a dataset file
 // (nns/nns_dataset.hpp), and advances with the best improving candidate, as the paper's
-// data collection does.
+// data collection does. With --model it also ranks a trained network's pick at every state
+// (how well the model does on fresh scenes, and with --advance model on its own trajectory).
 
 #include <cstdint>
 #include <string>
@@ -30,10 +31,12 @@ struct CollectOptions {
     bool ori = false;
     int candidates = kNnsCandidates;
     int runs = 0;  ///< 0: 6 PP replans, 1 with --ori (PBS)
-    double run_time_cap = 0.6;
+    double run_time_cap = kCandidateReplanCap;
     std::string out_path;
     std::uint64_t seed = 0;
     bool resume = false;
+    std::string model_path;    ///< a Neural-LNS sidecar whose pick is ranked at every state (empty: none)
+    bool advance_model = false;  ///< advance with the model's pick instead of the best candidate
 };
 
 /// Registers `collect` on `app`, filling `options` when parsed.

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "lnslab/learn/candidates.hpp"
+
 namespace CLI {
 class App;
 }
@@ -27,7 +29,7 @@ struct TrainSvmOptions {
     double c = 0.1;
     std::string init = "lns2";
     double init_time_limit = 10.0;
-    double run_time_cap = 0.6;
+    double run_time_cap = kCandidateReplanCap;
     std::string out_path;
     std::string log_path;
     std::string command;  ///< the whole command line, recorded in the model

@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
 # Trains the Neural-LNS models shipped in maps/models/ (`--strategy nns`, the paper's unified
 # setting: the candidates of the map's SVM base strategy and size, at its medium agent count).
-# Per map: `lnslab collect` of 24 generated scenes (seeds 1000-1023) x 40 iterations into
-# $NNS_DATA (default build/nns-data; --resume keeps what is there), then `lnslab train nns`
-# validating on the last 4 scenes, writing maps/models/<map>-nns.json, its weights <map>-nns.pt
-# and its console output maps/models/logs/<map>-nns.txt. Needs the MovingAI maps ($LNSLAB_MAPS,
-# default ../shared/maps) and a native build with LibTorch.
+# Per map, in $NNS_DATA (default build/nns-data; every step keeps what is already there):
+#   1. `lnslab collect` of 24 generated scenes (seeds 1000-1023) x 40 iterations, the state
+#      advancing with the best candidate (the paper's collection): <map>.nns;
+#   2. `lnslab train nns` on it, validating on its last 4 scenes: maps/models/<map>-nns-oracle.json
+#      (kept, and shipped: the network the paper's collection gives, to compare);
+#   3. `lnslab collect` of 24 more scenes (seeds 2000-2023) along that network's own picks
+#      (`--model ... --advance model`: the states NNS visits when it runs, which the oracle's
+#      trajectory leaves behind; one round of DAgger): <map>-along-model.nns;
+#   4. `lnslab train nns` on both, validating on the last 4 scenes of the second, writing
+#      maps/models/<map>-nns.json, its weights <map>-nns.pt and its console output
+#      maps/models/logs/<map>-nns.txt (step 2's in <map>-nns-oracle.txt).
+# Needs the MovingAI maps ($LNSLAB_MAPS, default ../shared/maps) and a native build with LibTorch.
 #   scripts/train-nns-models.sh [map ...]     (default: empty-32-32 random-32-32-20)
 # A model already in maps/models/ is kept; FORCE=1 trains it again. STEPS (default 400) and
-# THREADS (LibTorch threads, default 1: two maps can train side by side) tune the training.
+# THREADS (LibTorch threads, default 1: two maps can train side by side) tune the trainings.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 lnslab="${LNSLAB:-build/native/native/lnslab}"
@@ -17,24 +24,29 @@ data="${NNS_DATA:-build/nns-data}"
 out=maps/models
 mkdir -p "$out/logs" "$data"
 
-# map, agents (the SVM models' unified rows in train-svm-models.sh)
-rows=(
-  "empty-32-32 400"
-  "random-32-32-20 250"
-)
+source scripts/benchmark-rows.sh
 wanted=("$@")
-for row in "${rows[@]}"; do
-  read -r map agents <<<"$row"
-  if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
+[ ${#wanted[@]} -gt 0 ] || wanted=(empty-32-32 random-32-32-20)
+for row in "${benchmark_rows[@]}"; do
+  read -r map agents _ <<<"$row"
+  if [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
   name="$map-nns"
   if [ -f "$out/$name.json" ] && [ "${FORCE:-0}" != 1 ]; then echo "$name: kept"; continue; fi
-  echo "$(date -u +%FT%TZ) collecting $map"
-  "$lnslab" collect --map "$maps/$map.map" --agents "$agents" --scenes 24 --iterations 40 \
-    --out "$data/$map.nns" --resume </dev/null
-  echo "$(date -u +%FT%TZ) training $name"
+  collect=("$lnslab" collect --map "$maps/$map.map" --agents "$agents" --scenes 24 --iterations 40 --resume)
+  train=(--validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}")
+  first="$out/$name-oracle"
+  echo "$(date -u +%FT%TZ) collecting $map along the best candidates"
+  "${collect[@]}" --out "$data/$map.nns" </dev/null
+  if [ ! -f "$first.json" ]; then
+    echo "$(date -u +%FT%TZ) training $name on them"
+    "$lnslab" train nns --data "$data/$map.nns" "${train[@]}" --out "$first.json" >"$out/logs/$name-oracle.txt" 2>&1 </dev/null
+    tail -n 2 "$out/logs/$name-oracle.txt"
+  fi
+  echo "$(date -u +%FT%TZ) collecting $map along the picks of $first.json"
+  "${collect[@]}" --first-seed 2000 --model "$first.json" --advance model --out "$data/$map-along-model.nns" </dev/null
+  echo "$(date -u +%FT%TZ) training $name on both"
   /usr/bin/time -f "$name: %e s wall, %U s user, %S s system" "$lnslab" train nns --data "$data/$map.nns" \
-    --validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}" \
-    --out "$out/$name.json" >"$out/logs/$name.txt" 2>&1 </dev/null || true
+    --data "$data/$map-along-model.nns" "${train[@]}" --out "$out/$name.json" >"$out/logs/$name.txt" 2>&1 </dev/null || true
   rm -f "$out/$name.ckpt"  # the resumable checkpoint is not shipped
   tail -n 2 "$out/logs/$name.txt"
 done

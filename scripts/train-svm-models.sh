@@ -14,18 +14,10 @@ maps="${LNSLAB_MAPS:-../shared/maps}"
 out=maps/models
 mkdir -p "$out/logs"
 
-# map, unified agents, base strategy, size, ori agents
-rows=(
-  "empty-32-32 400 random-walk-prob 8 300"
-  "random-32-32-20 250 random-walk 8 150"
-  "warehouse-10-20-10-2-1 250 random-walk 16 100"
-  "ost003d 400 random-walk-prob 8 100"
-  "den520d 700 random-walk-prob 8 200"
-  "Paris_1_256 550 random-walk-prob 8 250"
-)
+source scripts/benchmark-rows.sh
 wanted=("$@")
 for setting in unified ori; do
-  for row in "${rows[@]}"; do
+  for row in "${benchmark_rows[@]}"; do
     read -r map agents base size ori_agents <<<"$row"
     if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
     if [ "$setting" = unified ]; then

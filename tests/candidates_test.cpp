@@ -120,6 +120,11 @@ TEST(CandidateEvaluator, MeasuresEveryCandidateAndLeavesTheStateBitForBit) {
     for (int k = 0; k < set.size(); ++k) {
         // A mean over three runs of whole improvements.
         EXPECT_EQ(improvements[static_cast<std::size_t>(k)] * 3, std::round(improvements[static_cast<std::size_t>(k)] * 3));
+        // The one-replan gain counts a worse run as 0: never below the mean improvement nor 0.
+        const double gain = evaluator.gains()[static_cast<std::size_t>(k)];
+        EXPECT_EQ(gain * 3, std::round(gain * 3));
+        EXPECT_GE(gain, std::max(0.0, improvements[static_cast<std::size_t>(k)]));
+        EXPECT_EQ(gain > 0.0, evaluator.improving(k));
         if (evaluator.improving(k) && (best < 0 || improvements[static_cast<std::size_t>(k)] > improvements[static_cast<std::size_t>(best)])) {
             best = k;
         }
@@ -149,6 +154,7 @@ TEST(CandidateEvaluator, ASingleDelayedAgentWithRoomImprovesByItsDelayInEveryRun
     std::vector<double> improvements;
     evaluator.evaluate(state, set, improvements);
     EXPECT_EQ(improvements, std::vector<double>{2.0});
+    EXPECT_EQ(std::vector<double>(evaluator.gains().begin(), evaluator.gains().end()), std::vector<double>{2.0});
     EXPECT_TRUE(evaluator.improving(0));
     evaluator.apply(state, set, 0);
     EXPECT_EQ(state.solution()[0], (Path{0, 1, 2, 3, 4}));

@@ -105,6 +105,9 @@ TEST(CollectCommand, RefusesContradictoryOptions) {
     EXPECT_EQ(run_lnslab({"collect", "--map", bundled_map(), "--agents", "20", "--init", "nope", "--out", dir.file("d")}, log), 2);
     EXPECT_NE(testing::read_file(log).find("unknown initial solver"), std::string::npos);
     EXPECT_EQ(run_lnslab({"collect", "--map", dir.file("none.map"), "--agents", "20", "--out", dir.file("d")}, log), 2);
+    EXPECT_EQ(run_lnslab({"collect", "--map", bundled_map(), "--agents", "20", "--advance", "model", "--out", dir.file("d")}, log), 2);
+    EXPECT_NE(testing::read_file(log).find("--advance model needs --model"), std::string::npos);
+    EXPECT_EQ(run_lnslab({"collect", "--map", bundled_map(), "--agents", "20", "--advance", "best", "--out", dir.file("d")}, log), 2);
 }
 
 #ifdef LNSLAB_HAS_TORCH
@@ -162,6 +165,27 @@ TEST(TrainNnsCommand, TrainsResumesAndTheModelSolves) {
                          dir.file("log")),
               2);
     EXPECT_NE(testing::read_file(dir.file("log")).find("tiny-nns.json"), std::string::npos) << testing::read_file(dir.file("log"));
+
+    // Measured on a fresh scene along its own picks: the data of the states it visits, and its ranks.
+    const std::string along = dir.file("along.nns");
+    std::vector<std::string> measure = collect_args(along, 1);
+    measure.insert(measure.end(), {"--first-seed", "5000", "--model", model_path, "--advance", "model"});
+    ASSERT_EQ(run_lnslab(measure, dir.file("log")), 0) << testing::read_file(dir.file("log"));
+    const std::string printed = testing::read_file(dir.file("log"));
+    EXPECT_NE(printed.find("model's pick: mean rank"), std::string::npos) << printed;
+    Result<native::NnsDataset> collected = native::read_nns_dataset(along);
+    ASSERT_TRUE(collected.is_ok()) << collected.message();
+    // Every state written is ranked (the scene may end early: no delay left to remove).
+    const std::size_t states = collected.value().samples.size();
+    EXPECT_GE(states, 1u);
+    EXPECT_NE(printed.find("over " + std::to_string(states) + " states"), std::string::npos) << printed;
+    EXPECT_EQ(collected.value().scenes[0].seed, 5000u);
+    // Candidates of another strategy than the model ranks are refused.
+    std::vector<std::string> other = collect_args(dir.file("other.nns"), 1);
+    other.insert(other.end(), {"--strategy", "random", "--model", model_path});
+    EXPECT_EQ(run_lnslab(other, dir.file("log")), 2);
+    EXPECT_NE(testing::read_file(dir.file("log")).find("the model ranks candidates of random-walk-prob M 8"), std::string::npos)
+        << testing::read_file(dir.file("log"));
 }
 
 #else

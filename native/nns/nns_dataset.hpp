@@ -48,7 +48,7 @@ struct NnsDatasetHeader {
     CandidateSource source;       ///< base strategies, sizes and candidates wanted per state
     std::string replanner = "pp";  ///< what labelled the candidates: "pp" or "pbs"
     int runs = 1;                 ///< replans per candidate, averaged into its label
-    double run_time_cap = 0.6;    ///< CPU seconds per labelling replan
+    double run_time_cap = kCandidateReplanCap;  ///< CPU seconds per labelling replan
 };
 
 /// One scene: what its samples share.

@@ -14,6 +14,7 @@
 
 #include "lnslab/learn/candidates.hpp"
 #include "lnslab/learn/nns_input.hpp"
+#include "lnslab/learn/nns_model.hpp"
 
 namespace lnslab {
 
@@ -21,8 +22,8 @@ namespace lnslab {
 struct NnsNetworkOptions {
     NnsDims dims;             ///< the pooled grid
     std::vector<int> widths;  ///< input embedding, then one per stage (the model's or trainer's)
-    int heads = 2;            ///< the reference's
-    int subset_layers = 3;    ///< the reference's
+    int heads = kNnsHeads;
+    int subset_layers = kNnsSubsetLayers;
     double dropout = 0.1;     ///< the reference's
 };
 

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "lnslab/learn/nns_model.hpp"
+
 namespace lnslab::native {
 
 /// A training run's network shape and optimiser settings.
@@ -14,8 +16,8 @@ struct NnsTrainerOptions {
     /// 16, 16, 32, 64, 128: on one CPU thread a forward pass over 100 candidates takes 57 ms on
     /// empty-32-32 against 0.6-1.2 s (bench/RESULTS.md, "Neural-LNS").
     std::vector<int> widths{4, 4, 8, 16, 32};
-    int heads = 2;
-    int subset_layers = 3;
+    int heads = kNnsHeads;
+    int subset_layers = kNnsSubsetLayers;
     int batch = 16;  ///< states per step (the reference's)
     double learning_rate = 1e-3;
     std::uint64_t seed = 0;

@@ -1,5 +1,6 @@
 #include "lnslab/learn/candidate_evaluation.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "replan/pbs_replanner.hpp"
@@ -71,6 +72,7 @@ void CandidateEvaluator::evaluate(SearchState& state, const CandidateSet& set, s
     const auto count = static_cast<std::size_t>(set.size());
     improvements.assign(count, 0.0);
     improving_.assign(count, 0);
+    gains_.assign(count, 0.0);
     if (best_.size() < count) best_.resize(count);
     for (int k = 0; k < set.size(); ++k) {
         const std::span<const int> agents = set.agents(k);
@@ -83,6 +85,7 @@ void CandidateEvaluator::evaluate(SearchState& state, const CandidateSet& set, s
         const std::span<Path> planned(scratch_.data(), agents.size());
         std::int64_t best_cost = old_cost;
         double total = 0.0;
+        double gain = 0.0;
         for (int run = 0; run < runs_; ++run) {
             const Deadline deadline(clock_, run_time_cap_);
             if (!planner_->replan(agents, kUnbounded, state.table_, planned, &deadline)) continue;  // counts 0
@@ -92,6 +95,7 @@ void CandidateEvaluator::evaluate(SearchState& state, const CandidateSet& set, s
                 state.table_.remove(agents[j], planned[j]);
             }
             total += static_cast<double>(old_cost - new_cost);
+            gain += static_cast<double>(std::max<std::int64_t>(0, old_cost - new_cost));
             if (new_cost < best_cost) {
                 best_cost = new_cost;
                 best_[static_cast<std::size_t>(k)].assign(planned.begin(), planned.end());
@@ -100,6 +104,7 @@ void CandidateEvaluator::evaluate(SearchState& state, const CandidateSet& set, s
         }
         for (const int a : agents) state.table_.insert(a, state.solution_[static_cast<std::size_t>(a)]);
         improvements[static_cast<std::size_t>(k)] = total / runs_;
+        gains_[static_cast<std::size_t>(k)] = gain / runs_;
     }
 }
 

@@ -15,9 +15,6 @@
 
 namespace lnslab {
 
-/// The seconds a ranked candidate's replan may take (the published code's cap).
-inline constexpr double kCandidateReplanCap = 0.6;
-
 /// How many of an iteration's candidates are offered and how long each replan may take.
 struct RankedLimits {
     /// Candidates offered per iteration, best first (SVM-LNS: all of them; Neural-LNS: 1).

@@ -77,6 +77,10 @@ public:
     /// Measures every candidate of `set` on `state`; improvements[k] is candidate k's (resized).
     void evaluate(SearchState& state, const CandidateSet& set, std::vector<double>& improvements);
 
+    /// Per candidate of the last evaluate(): the mean over its runs of max(0, improvement), what one
+    /// replan gains when only an improvement is kept (strict acceptance, as LNS runs it).
+    std::span<const double> gains() const { return gains_; }
+
     /// True when one of candidate k's runs in the last evaluate() lowered its cost; the paths of
     /// the best such run (lowest cost, the earliest on ties) are kept for apply().
     bool improving(int k) const { return improving_[static_cast<std::size_t>(k)] != 0; }
@@ -92,6 +96,7 @@ private:
     std::vector<Path> scratch_;
     std::vector<std::vector<Path>> best_;  // per candidate: the best run's paths
     std::vector<char> improving_;
+    std::vector<double> gains_;
 };
 
 }  // namespace lnslab

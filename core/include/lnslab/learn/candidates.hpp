@@ -17,6 +17,10 @@
 
 namespace lnslab {
 
+/// The seconds a candidate's replan may take, when a ranked strategy tries it and when one is
+/// labelled (the published code's cap).
+inline constexpr double kCandidateReplanCap = 0.6;
+
 /// Where candidates come from: for each one a base strategy drawn uniformly from `strategies`
 /// (no draw when there is one) and a size drawn uniformly from [min_size, max_size] (no draw
 /// when they are equal).

@@ -45,6 +45,9 @@ std::string_view nns_setting_name(NnsSetting setting);
 /// Candidates Neural-LNS proposes and scores per state (Yan & Wu's and the benchmark's 100); the
 /// nns-candidates option's default says the same.
 inline constexpr int kNnsCandidates = 100;
+/// The reference network's attention heads and subset transformer layers.
+inline constexpr int kNnsHeads = 2;
+inline constexpr int kNnsSubsetLayers = 3;
 
 /// The candidate source of Yan & Wu's setting on the map called `map_name`: random, size 50 on
 /// empty-32-32; random-walk, size 10 on ost003d; random-walk, size 25 on every other map;
