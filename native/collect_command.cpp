@@ -20,6 +20,7 @@
 #include "lnslab/io/map_format.hpp"
 #include "lnslab/io/scenario_format.hpp"
 #include "lnslab/learn/candidate_evaluation.hpp"
+#include "lnslab/learn/neural_runtime.hpp"
 #include "lnslab/learn/nns_input.hpp"
 #include "lnslab/learn/nns_model.hpp"
 #include "lnslab/learn/ranking.hpp"
@@ -96,6 +97,7 @@ struct PickRanks {
     }
 };
 
+#ifdef LNSLAB_HAS_TORCH
 // The model of --model, checked against what collect proposes.
 Result<NnsModel> read_ranked_model(const std::string& path, const NnsDatasetHeader& header, const Grid& grid) {
     Result<std::string> text = read_text_file(path);
@@ -117,6 +119,7 @@ Result<NnsModel> read_ranked_model(const std::string& path, const NnsDatasetHead
     }
     return model;
 }
+#endif
 
 }  // namespace
 
