@@ -105,11 +105,7 @@ Result<NnsModel> read_ranked_model(const std::string& path, const NnsDatasetHead
     Result<NnsModel> model = parse_nns_model(text.value());
     if (!model.is_ok()) return Status::error(path + ": " + model.message());
     const NnsModel& m = model.value();
-    if (m.setting != header.setting) {
-        return Status::error(path + ": the model was trained in the \"" + std::string(nns_setting_name(m.setting)) +
-                             "\" setting, collect runs the \"" + std::string(nns_setting_name(header.setting)) + "\" one");
-    }
-    if (Status s = check_map_identity(m.training.map, grid); !s.is_ok()) return Status::error(path + ": " + s.message());
+    if (Status s = check_nns_model(m, header.setting, grid); !s.is_ok()) return Status::error(path + ": " + s.message());
     const CandidateSource& trained = m.training.source;
     if (trained.strategies != header.source.strategies || trained.min_size != header.source.min_size ||
         trained.max_size != header.source.max_size) {

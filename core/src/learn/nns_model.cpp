@@ -154,4 +154,13 @@ std::string write_nns_model(const NnsModel& model) {
     return out;
 }
 
+Status check_nns_model(const NnsModel& model, NnsSetting setting, const Grid& grid) {
+    if (model.setting != setting) {
+        const auto strategy = [](NnsSetting s) { return std::string(s == NnsSetting::kOri ? "ori-nns" : "nns"); };
+        return Status::error("it was trained in the \"" + std::string(nns_setting_name(model.setting)) +
+                             "\" setting, for --strategy " + strategy(model.setting) + ", not " + strategy(setting));
+    }
+    return check_map_identity(model.training.map, grid);
+}
+
 }  // namespace lnslab

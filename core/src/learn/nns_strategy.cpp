@@ -24,12 +24,7 @@ Result<std::unique_ptr<NeighborhoodStrategy>> NnsStrategy::make(const StrategyCo
     Result<NnsModel> model = parse_nns_model(text);
     if (!model.is_ok()) return Status::error("model: " + model.message());
     const NnsModel& m = model.value();
-    if (m.setting != setting) {
-        const std::string other = setting == NnsSetting::kOri ? "nns" : "ori-nns";
-        return Status::error("model: it was trained in the \"" + std::string(nns_setting_name(m.setting)) +
-                             "\" setting, for --strategy " + other + ", not " + name);
-    }
-    if (Status s = check_map_identity(m.training.map, context.instance.grid()); !s.is_ok()) {
+    if (Status s = check_nns_model(m, setting, context.instance.grid()); !s.is_ok()) {
         return Status::error("model: " + s.message());
     }
     CandidateSource source =

@@ -95,6 +95,10 @@ struct NnsModel {
 /// whose candidates are not ori_nns_candidate_source() of its map.
 Result<NnsModel> parse_nns_model(std::string_view text);
 
+/// Ok when `model` was trained in `setting` on `grid`'s map, else why not (the strategy each
+/// setting is for, or check_map_identity's reason).
+Status check_nns_model(const NnsModel& model, NnsSetting setting, const Grid& grid);
+
 /// `model` as JSON text that parse_nns_model() reads back exactly.
 std::string write_nns_model(const NnsModel& model);
 
