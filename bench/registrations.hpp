@@ -14,7 +14,8 @@ void register_sipp_benchmarks(const std::vector<LoadedScene>& scenes);
 /// select/<scene>/<strategy>/8: neighborhood selection alone; select/<scene>/contextual-bandit-only:
 /// the contextual bandit's choice and update without the heuristic's selection.
 void register_selection_benchmarks(const std::vector<LoadedScene>& scenes);
-/// distance_table/<scene>: the BFS distance table of one agent.
+/// distance_table/<scene>: the BFS distance table of one agent; distance_rows_chunked/...: one
+/// agent's A* row on a map too large for dense rows.
 void register_distance_benchmarks(const std::vector<LoadedScene>& scenes);
 
 }  // namespace lnslab::bench

@@ -41,13 +41,17 @@ TEST(DistanceTable, MatchesBruteForceOnRandomMaps) {
     for (int trial = 0; trial < 30; ++trial) {
         const Grid g = generate_random_map(rng.between(1, 12), rng.between(1, 12), 30.0, rng).value();
         std::vector<int> goals;
+        std::vector<int> sources;  // rows with a source search towards it (A*), the others breadth first
         for (int v = 0; v < g.cell_count() && goals.size() < 5; ++v) {
             if (g.passable(v) && rng.chance(0.3)) goals.push_back(v);
+        }
+        for (int v = g.cell_count() - 1; v >= 0 && sources.size() + 1 < goals.size(); --v) {
+            if (g.passable(v) && rng.chance(0.3)) sources.push_back(v);
         }
         // Dense rows, and chunked rows in a budget of one chunk, so rows are dropped and searched
         // again as lookups alternate between goals.
         for (const std::size_t budget : {kDefaultDistanceMemory, std::size_t{1}}) {
-            const DistanceTable table(shared(g), goals, budget);
+            const DistanceTable table(shared(g), goals, budget, sources);
             EXPECT_EQ(table.dense(), budget == kDefaultDistanceMemory);
             std::vector<std::vector<int>> expected;
             for (const int goal : goals) expected.push_back(brute_force(g, goal));
@@ -57,11 +61,43 @@ TEST(DistanceTable, MatchesBruteForceOnRandomMaps) {
                         << "trial " << trial << " goal " << goals[i] << " cell " << v << " budget " << budget;
                 }
             }
+            for (std::size_t i = 0; i < sources.size(); ++i) {
+                EXPECT_EQ(table.source_distance(static_cast<int>(i)), expected[i][static_cast<std::size_t>(sources[i])]);
+            }
             if (budget == 1 && goals.size() > 1) {
                 EXPECT_GT(table.evictions(), 0);
             }
         }
     }
+}
+
+TEST(DistanceTable, ChunkedRowsMatchBreadthFirstAcrossTiles) {
+    // Wider than three 32 x 32 tiles and not a multiple of them; A* rows (with sources) looked up
+    // in a random order, in a budget of a few chunks, so searches resume, cross tile edges and are
+    // dropped and searched again.
+    Rng rng(5);
+    const Grid g = generate_random_map(101, 70, 20.0, rng).value();
+    std::vector<int> goals;
+    std::vector<int> sources;
+    while (goals.size() < 6) {
+        const int goal = rng.between(0, g.cell_count() - 1);
+        const int source = rng.between(0, g.cell_count() - 1);
+        if (g.passable(goal) && g.passable(source)) {
+            goals.push_back(goal);
+            sources.push_back(source);
+        }
+    }
+    std::vector<std::vector<int>> expected(goals.size());
+    std::vector<int> queue;
+    for (std::size_t i = 0; i < goals.size(); ++i) breadth_first_distances(g, goals[i], expected[i], queue);
+    const DistanceTable table(shared(g), goals, 6 << 10, sources);
+    ASSERT_FALSE(table.dense());
+    for (int k = 0; k < 4000; ++k) {
+        const int i = rng.between(0, static_cast<int>(goals.size()) - 1);
+        const int v = rng.between(0, g.cell_count() - 1);
+        ASSERT_EQ(table.distance(i, v), expected[static_cast<std::size_t>(i)][static_cast<std::size_t>(v)]) << "goal " << i << " cell " << v;
+    }
+    EXPECT_GT(table.evictions(), 0);
 }
 
 TEST(DistanceTable, SearchesOnlyAsFarAsLookupsNeed) {

@@ -87,7 +87,7 @@ bool SoftSipp::plan(int agent, const CollisionTable& table, Path& path) {
         const std::span<const std::int32_t> next_index = instance_.grid().neighbor_free_indices(u);
         for (std::size_t k = 0; k < next.size(); ++k) {
             const int v = next[k];
-            const int hv = h.at_free_index(next_index[k]);
+            const int hv = h.at(v, next_index[k]);
             for (int t = arrival + 1; t <= latest;) {
                 const OccupancySpan span = table.span_at(v, t);
                 int cost = collisions + span.occupants;

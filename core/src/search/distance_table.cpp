@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
+#include <tuple>
+#include <utility>
 
 namespace lnslab {
 
@@ -32,29 +34,34 @@ using Cell = std::uint16_t;
 constexpr Cell kUnknown = DistanceRow::kStoredUnknown;
 constexpr Cell kLong = DistanceRow::kStoredLong;
 constexpr Cell kClosedLimit = DistanceRow::kStoredLimit;  // stored values below: distances
+constexpr Cell kBlocked = 0xFFFB;                          // a blocked cell, or one outside the map (tiles)
 constexpr Cell kOpenNow = 0xFFFC;                          // waiting in `now`
 constexpr Cell kOpenLater = 0xFFFD;                        // waiting in `later`
 
 bool closed(Cell stored) { return stored < kClosedLimit || stored == kLong; }
+// A cell a search step must not queue: closed, blocked, or already waiting at this priority.
+bool settled(Cell stored) { return stored <= kOpenNow || stored == kLong; }
 
 }  // namespace
 
-// A cell reached by a search, with the distance it was reached at.
+// A cell reached by a search, with the distance it was reached at. Its key is its vertex in
+// dense rows and its cell index in chunked rows (whose row and column the index gives by shifts;
+// cell indices fit in 32 bits on any map below 2^30 cells). Open lists are most of a large
+// table's memory beside its cells, hence 8 bytes.
 struct OpenCell {
-    std::int32_t vertex;
-    std::int32_t free_index;
+    std::uint32_t key;
     std::int32_t distance;
 };
 
-// One goal's search and what it has found (a row of the table). Cells are addressed by
-// Grid::free_index().
+// One goal's search and what it has found (a row of the table). Dense rows address cells by
+// Grid::free_index(); chunked rows by a tile index (see DistanceRow::State::tile_index).
 struct GoalSearch {
     int goal = kNoVertex;
     int source = kNoVertex;              // a cell whose distance is kept for good once found
     int source_distance = -1;
     std::unique_ptr<Cell[]> dense;       // dense mode: one cell per free index (plus the blocked slot)
-    std::vector<Cell*> chunks;           // chunked mode: directory of chunks, null where not reached
-    std::vector<std::uint32_t> wide;     // distances >= kClosedLimit, by free index (rare huge mazes)
+    std::vector<Cell*> chunks;           // chunked mode: one square tile of the map per chunk, null where not reached
+    std::vector<std::uint32_t> wide;     // distances >= kClosedLimit, by cell index (rare huge mazes)
     // The search's open list, two buckets: cells to close at priority `priority` (a stack, so
     // the search runs deep among equals and reaches the source early) and at the next priority.
     // Cells are marked in the row while they wait, so each waits at most once per bucket;
@@ -69,11 +76,18 @@ struct GoalSearch {
     std::uint64_t last_use = 0;
 };
 
+// Chunked rows store the map tile by tile, blocked cells included and marked kBlocked in each
+// chunk when it is made. A search step then finds its neighbours' cells by arithmetic and their
+// passability in the cells themselves, touching no per-map array: on large maps, where rows are
+// chunked, the cells of the rows are all the memory a search reads.
 struct DistanceRow::State {
     std::shared_ptr<const Grid> grid;
     std::vector<GoalSearch> rows;
     std::size_t row_cells = 0;   // free cells + the slot shared by blocked cells
+    std::size_t index_cells = 0; // cell indices of a row: row_cells when dense, chunks x chunk_cells when not
     bool dense = true;
+    int tile_bits = 0;           // chunked mode: tiles are 2^tile_bits cells square
+    int across_bits = 0;         // chunked mode: a map row of tiles spans 2^across_bits tile numbers
     int chunk_bits = 0;
     std::size_t chunk_cells = 0;
     std::size_t budget_chunks = 0;
@@ -96,16 +110,64 @@ struct DistanceRow::State {
         return c == nullptr ? kUnknown : *c;
     }
 
-    // The cell for free index `i` of row `r`, allocating its chunk (evicting other rows past
-    // the budget) in chunked mode.
+    // Index of the cell at (row, column) in a chunked row: its tile's number, then its place in
+    // the tile, row-major.
+    std::size_t tile_index(int row, int column) const {
+        const int mask = (1 << tile_bits) - 1;
+        const auto tile = static_cast<std::size_t>((row >> tile_bits) << across_bits | (column >> tile_bits));
+        return tile << chunk_bits | static_cast<std::size_t>((row & mask) << tile_bits | (column & mask));
+    }
+
+    // Row and column of cell index `i` of a chunked row (the inverse of tile_index).
+    std::pair<int, int> tile_position(std::size_t i) const {
+        const auto tile = static_cast<int>(i >> chunk_bits);
+        const auto offset = static_cast<int>(i & (chunk_cells - 1));
+        const int mask = (1 << tile_bits) - 1;
+        return {(tile >> across_bits) << tile_bits | offset >> tile_bits, (tile & ((1 << across_bits) - 1)) << tile_bits | (offset & mask)};
+    }
+
+    // Index in the row's storage of open cell `c`.
+    std::size_t stored_index(const OpenCell& c) const {
+        return dense ? static_cast<std::size_t>(grid->free_index(static_cast<int>(c.key))) : c.key;
+    }
+
+    // Index of vertex `v`, whose free index is `free_index`, in a row.
+    std::size_t cell_index(int v, int free_index) const {
+        if (dense) return static_cast<std::size_t>(free_index);
+        const int width = grid->width();
+        return tile_index(v / width, v % width);
+    }
+
+    // The cell at index `i` of row `r`, allocating its chunk (evicting other rows past the
+    // budget) in chunked mode.
     Cell* writable(GoalSearch& r, std::size_t i) {
         if (dense) return &r.dense[i];
-        Cell*& chunk = r.chunks[i >> chunk_bits];
-        if (chunk == nullptr) {
-            chunk = new_chunk(r);
-            ++r.chunk_count;
-        }
+        Cell* chunk = r.chunks[i >> chunk_bits];
+        if (chunk == nullptr) chunk = add_chunk(r, i);
         return chunk + (i & (chunk_cells - 1));
+    }
+
+    // Gives row `r` the chunk holding cell index `i`, marked; out of line, as it is rare.
+    [[gnu::noinline]] Cell* add_chunk(GoalSearch& r, std::size_t i) {
+        Cell* chunk = new_chunk(r);
+        mark_tile(chunk, i >> chunk_bits);
+        r.chunks[i >> chunk_bits] = chunk;
+        ++r.chunk_count;
+        return chunk;
+    }
+
+    // Fills a new chunk for tile number `tile`: kUnknown where passable, kBlocked elsewhere.
+    void mark_tile(Cell* chunk, std::size_t tile) const {
+        const Grid& g = *grid;
+        const int side = 1 << tile_bits;
+        const auto [top, left] = tile_position(tile << chunk_bits);
+        const std::uint8_t* passable = g.passability().data();
+        std::fill(chunk, chunk + chunk_cells, kBlocked);
+        for (int row = top; row < std::min(top + side, g.height()); ++row) {
+            Cell* out = chunk + (row - top) * side;
+            const std::uint8_t* in = passable + g.vertex(row, left);
+            for (int c = 0; c < std::min(side, g.width() - left); ++c) out[c] = in[c] != 0 ? kUnknown : kBlocked;
+        }
     }
 
     Cell* new_chunk(const GoalSearch& keep) {
@@ -124,7 +186,6 @@ struct DistanceRow::State {
             chunk = pool.back().get() + slab_used++ * chunk_cells;
             ++chunks_held;
         }
-        std::fill(chunk, chunk + chunk_cells, kUnknown);
         return chunk;
     }
 
@@ -157,7 +218,7 @@ struct DistanceRow::State {
             return;
         }
         *c = kLong;
-        if (r.wide.empty()) r.wide.assign(row_cells, 0);
+        if (r.wide.empty()) r.wide.assign(index_cells, 0);
         r.wide[i] = static_cast<std::uint32_t>(d);
     }
 
@@ -169,8 +230,9 @@ struct DistanceRow::State {
             r.dense = std::make_unique<Cell[]>(row_cells);
             std::fill(r.dense.get(), r.dense.get() + row_cells, kUnknown);
         }
-        if (!dense) r.chunks.assign((row_cells + chunk_cells - 1) >> chunk_bits, nullptr);
-        r.now.push_back({r.goal, grid->free_index(r.goal), 0});
+        if (!dense) r.chunks.assign(index_cells >> chunk_bits, nullptr);
+        const auto key = dense ? static_cast<std::size_t>(r.goal) : cell_index(r.goal, grid->free_index(r.goal));
+        r.now.push_back({static_cast<std::uint32_t>(key), 0});
         r.priority = heuristic(r, r.goal);
     }
 
@@ -187,72 +249,139 @@ struct DistanceRow::State {
 
     // Drops the entries of `later` whose cells were closed since they were queued.
     void filter_later(GoalSearch& r) {
-        std::erase_if(r.later, [&](const OpenCell& c) { return closed(read(r, static_cast<std::size_t>(c.free_index))); });
+        std::erase_if(r.later, [&](const OpenCell& c) { return closed(read(r, stored_index(c))); });
         r.later_filtered = r.later.size();
     }
 
-    // Runs row `r`'s search until free index `target` has its distance or the search is over.
+    // Runs row `r`'s search until cell index `target` has its distance or the search is over.
     // Reverse resumable A* (Silver 2005): a cell's distance is final when it is closed, the
     // heuristic is consistent, so stopping anywhere keeps every stored distance exact. Each
     // priority step is 2 with a source (moving changes the Manhattan term by one) and 1 without.
-    // Neighbours come from the grid's one-byte masks, so little memory is read per cell.
     void extend(GoalSearch& r, std::size_t target) {
+        if (dense) {
+            extend_in<false>(r, target);
+        } else {
+            extend_in<true>(r, target);
+        }
+    }
+
+    // extend() for one storage: dense rows find neighbours through the grid's one-byte masks and
+    // free index map, tiled rows (kTiled) through the marks and arithmetic of their tiles.
+    // The loop keeps the row's storage and the grid's shape in locals and expands neighbours
+    // inline: it runs once per cell a search closes, on large maps hundreds of millions of times.
+    template <bool kTiled>
+    void extend_in(GoalSearch& r, std::size_t target) {
         if (!r.started) start(r);
         const Grid& g = *grid;
         const int width = g.width();
+        const int last_row = g.height() - 1;
+        const int last_column = width - 1;
         const std::int32_t* free_index = g.free_index_map();
         const bool with_source = r.source != kNoVertex;
         const int source_row = with_source ? r.source / width : 0;
         const int source_column = with_source ? r.source % width : 0;
         const int step = with_source ? 2 : 1;
+        Cell* const dense_cells = r.dense.get();
+        Cell* const* const directory = r.chunks.data();
+        const int chunk_shift = chunk_bits;
+        const std::size_t in_chunk = chunk_cells - 1;
+        auto at = [&](std::size_t i) __attribute__((always_inline)) {
+            if constexpr (kTiled) {
+                Cell* chunk = directory[i >> chunk_shift];
+                if (chunk == nullptr) [[unlikely]] chunk = add_chunk(r, i);
+                return chunk + (i & in_chunk);
+            } else {
+                return dense_cells + i;
+            }
+        };
+        int priority = r.priority;
         for (;;) {
             if (r.now.empty()) {
                 if (r.later.empty()) break;
                 r.now.swap(r.later);
                 r.later_filtered = 0;
-                r.priority += step;
+                priority += step;
             }
             const OpenCell c = r.now.back();
             r.now.pop_back();
-            const auto i = static_cast<std::size_t>(c.free_index);
-            if (closed(read(r, i))) continue;  // closed already, at a distance no larger
-            set(r, i, c.distance);
-            if (c.vertex == r.source) r.source_distance = c.distance;
-            const std::uint8_t mask = g.neighbor_mask(c.vertex);
+            const std::size_t i = kTiled ? c.key : static_cast<std::size_t>(free_index[c.key]);
+            Cell* const here = at(i);
+            if (closed(*here)) continue;  // closed already, at a distance no larger
+            if (c.distance < kClosedLimit) {
+                *here = static_cast<Cell>(c.distance);
+            } else {
+                set(r, i, c.distance);
+            }
+            int row = 0;
+            int column = 0;
+            if constexpr (kTiled) {
+                std::tie(row, column) = tile_position(i);
+            } else {
+                row = static_cast<int>(c.key) / width;
+                column = static_cast<int>(c.key) - row * width;
+            }
+            if (with_source && row == source_row && column == source_column) r.source_distance = c.distance;
             const int next = c.distance + 1;
-            const int u = c.vertex;
-            const int row = u / width;
-            const int column = u - row * width;
-            // A neighbour at (row + dr, column + dc) waits at its distance plus the heuristic.
-            auto open = [&](int v, std::size_t vi, int dr, int dc) {
-                Cell* stored = writable(r, vi);
-                if (closed(*stored) || *stored == kOpenNow) return;
+            // The neighbour at (row + dr, column + dc), stored at `stored` (key `key`), waits at
+            // its distance plus the heuristic.
+            auto open = [&](Cell* stored, std::size_t key, int dr, int dc) __attribute__((always_inline)) {
+                const Cell mark = *stored;
+                if (settled(mark)) return;
                 const int h = with_source ? std::abs(row + dr - source_row) + std::abs(column + dc - source_column) : 0;
-                const OpenCell cell{v, static_cast<std::int32_t>(vi), next};
-                if (next + h == r.priority) {
+                const OpenCell cell{static_cast<std::uint32_t>(key), next};
+                if (next + h == priority) {
                     *stored = kOpenNow;
                     r.now.push_back(cell);
-                } else if (*stored == kUnknown) {
+                } else if (mark == kUnknown) {
                     *stored = kOpenLater;
                     r.later.push_back(cell);
                     if (r.later.size() >= 1024 && r.later.size() >= 2 * r.later_filtered) filter_later(r);
                 }
             };
-            auto index = [free_index](int v) { return static_cast<std::size_t>(free_index[v]); };
-            if ((mask & Grid::kUp) != 0) open(u - width, index(u - width), -1, 0);
-            if ((mask & Grid::kLeft) != 0) open(u - 1, index(u - 1), 0, -1);
-            if ((mask & Grid::kRight) != 0) open(u + 1, index(u + 1), 0, 1);
-            if ((mask & Grid::kDown) != 0) open(u + width, index(u + width), 1, 0);
-            if (i == target) return;
+            if constexpr (kTiled) {
+                // Within the tile a neighbour is a fixed step away in the same chunk; across its
+                // edge, in the chunk of the next tile.
+                const int side = 1 << tile_bits;
+                const int tile_row = static_cast<int>(i & in_chunk) >> tile_bits;
+                const int tile_column = static_cast<int>(i & in_chunk) & (side - 1);
+                auto neighbour = [&](bool in_tile, std::ptrdiff_t offset, int dr, int dc) __attribute__((always_inline)) {
+                    if (in_tile) {
+                        open(here + offset, i + static_cast<std::size_t>(offset), dr, dc);
+                    } else {
+                        const std::size_t vi = tile_index(row + dr, column + dc);
+                        open(at(vi), vi, dr, dc);
+                    }
+                };
+                if (row > 0) neighbour(tile_row > 0, -side, -1, 0);
+                if (column > 0) neighbour(tile_column > 0, -1, 0, -1);
+                if (column < last_column) neighbour(tile_column < side - 1, 1, 0, 1);
+                if (row < last_row) neighbour(tile_row < side - 1, side, 1, 0);
+            } else {
+                const int u = row * width + column;
+                const std::uint8_t mask = g.neighbor_mask(u);
+                auto neighbour = [&](int v, int dr, int dc) __attribute__((always_inline)) {
+                    open(dense_cells + free_index[v], static_cast<std::size_t>(v), dr, dc);
+                };
+                if ((mask & Grid::kUp) != 0) neighbour(u - width, -1, 0);
+                if ((mask & Grid::kLeft) != 0) neighbour(u - 1, 0, -1);
+                if ((mask & Grid::kRight) != 0) neighbour(u + 1, 0, 1);
+                if ((mask & Grid::kDown) != 0) neighbour(u + width, 1, 0);
+            }
+            if (i == target) {
+                r.priority = priority;
+                return;
+            }
         }
+        r.priority = priority;
         r.finished = true;
         std::vector<OpenCell>().swap(r.now);
         std::vector<OpenCell>().swap(r.later);
     }
 
-    int lookup(int row, int free_index) {
-        const auto i = static_cast<std::size_t>(free_index);
-        if (i + 1 >= row_cells) return kUnreachable;  // the slot of blocked cells
+    // Distance of vertex `v` (with free index `free_index`) in row `row`, searching as needed.
+    int lookup(int row, int v, int free_index) {
+        if (static_cast<std::size_t>(free_index) + 1 >= row_cells) return kUnreachable;  // the slot of blocked cells
+        const std::size_t i = cell_index(v, free_index);
         GoalSearch& r = rows[static_cast<std::size_t>(row)];
         r.last_use = ++clock;
         for (;;) {
@@ -264,7 +393,7 @@ struct DistanceRow::State {
     }
 };
 
-int DistanceRow::lookup(int free_index) const { return state_->lookup(row_, free_index); }
+int DistanceRow::lookup(int v, int free_index) const { return state_->lookup(row_, v, free_index); }
 
 DistanceTable::DistanceTable() : state_(std::make_shared<DistanceRow::State>()) {
     state_->grid = std::make_shared<Grid>();
@@ -282,10 +411,18 @@ DistanceTable::DistanceTable(std::shared_ptr<const Grid> grid, std::span<const i
         if (g < sources.size()) s.rows[g].source = sources[g];
     }
     s.dense = s.row_cells * sizeof(Cell) * goals.size() <= memory_budget;
+    s.index_cells = s.row_cells;
     if (!s.dense) {
-        // About 4096 chunks per row: chunk directories stay small next to the chunks.
-        s.chunk_bits = std::max(10, static_cast<int>(std::bit_width(s.row_cells)) - 12);
+        // Tiles of 32 x 32 cells, larger on huge maps so a row has at most about 4096 of them:
+        // chunk directories stay small next to the chunks.
+        const auto cells = static_cast<std::size_t>(grid->cell_count());
+        s.tile_bits = std::max(5, (static_cast<int>(std::bit_width(cells)) - 12 + 1) / 2);
+        s.chunk_bits = 2 * s.tile_bits;
         s.chunk_cells = std::size_t{1} << s.chunk_bits;
+        const int side = 1 << s.tile_bits;
+        s.across_bits = static_cast<int>(std::bit_width(static_cast<unsigned>((grid->width() + side - 1) / side - 1)));
+        const std::size_t tiles_down = static_cast<std::size_t>((grid->height() + side - 1) / side);
+        s.index_cells = (tiles_down << s.across_bits) * s.chunk_cells;
         s.budget_chunks = std::max<std::size_t>(1, memory_budget / (s.chunk_cells * sizeof(Cell)));
     }
     s.grid = std::move(grid);
@@ -321,7 +458,7 @@ std::size_t DistanceTable::memory_bytes() const {
 int DistanceTable::source_distance(int index) const {
     DistanceRow::State& s = *state_;
     GoalSearch& r = s.rows[static_cast<std::size_t>(index)];
-    if (r.source_distance < 0) r.source_distance = s.lookup(index, s.grid->free_index(r.source));
+    if (r.source_distance < 0) r.source_distance = s.lookup(index, r.source, s.grid->free_index(r.source));
     return r.source_distance;
 }
 

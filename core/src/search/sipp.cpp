@@ -113,7 +113,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         const std::span<const std::int32_t> next_index = instance_.grid().neighbor_free_indices(u);
         for (std::size_t k = 0; k < next.size(); ++k) {
             const int v = next[k];
-            const int hv = h.at_free_index(next_index[k]);
+            const int hv = h.at(v, next_index[k]);
             if (arrival + 1 > latest || !table.next_free_span(v, arrival + 1, span)) continue;
             while (span.first <= latest) {
                 int at = span.first;

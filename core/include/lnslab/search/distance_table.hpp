@@ -6,8 +6,9 @@
 ///
 /// Memory stays within a budget. When every row fits in it whole, rows are dense arrays over the
 /// free cells and a lookup of a cell already reached is two loads, as with a precomputed table.
-/// Otherwise rows are stored in chunks allocated as the BFS reaches them, and when the budget is
-/// spent the least recently used row is dropped, to be searched again if it is needed again.
+/// Otherwise rows are stored in chunks, each a square tile of the map (blocked cells included),
+/// allocated as the search reaches them, and when the budget is spent the least recently used row
+/// is dropped, to be searched again if it is needed again.
 /// The distances are the same either way; only the work differs.
 ///
 /// Lookups change the table (they extend searches), so one table, and the Instance holding it,
@@ -35,20 +36,21 @@ class DistanceTable;
 class DistanceRow {
 public:
     /// Distance from `v` to the goal, or kUnreachable.
-    int operator[](int v) const { return at_free_index(slot_[v]); }
-    /// Distance from the vertex with Grid::free_index() `i` to the goal, or kUnreachable.
-    int at_free_index(int i) const {
+    int operator[](int v) const { return at(v, slot_[v]); }
+    /// Distance from `v`, whose Grid::free_index() is `i`, to the goal, or kUnreachable: saves
+    /// operator[]'s lookup of `i` when the caller has it.
+    int at(int v, int i) const {
         if (dense_ != nullptr) {
             const std::uint16_t d = dense_[static_cast<std::size_t>(i)];
             if (d < kStoredLimit) return d;
         }
-        return lookup(i);
+        return lookup(v, i);
     }
 
     /// Stored values at and above this one are not distances: kStoredLong marks a distance kept
     /// in 4 bytes elsewhere, kStoredUnknown a cell the search has not closed yet (the values
-    /// between mark cells waiting in the search's open list).
-    static constexpr std::uint16_t kStoredLimit = 0xFFFC;
+    /// between mark blocked cells and cells waiting in the search's open list).
+    static constexpr std::uint16_t kStoredLimit = 0xFFFB;
     static constexpr std::uint16_t kStoredLong = 0xFFFE;
     static constexpr std::uint16_t kStoredUnknown = 0xFFFF;
 
@@ -56,7 +58,7 @@ private:
     friend class DistanceTable;
     struct State;
     // The slow path: extends the row's search, reads chunked or 4-byte storage.
-    int lookup(int free_index) const;
+    int lookup(int v, int free_index) const;
 
     const std::int32_t* slot_ = nullptr;   // vertex -> free index
     const std::uint16_t* dense_ = nullptr; // the row itself when rows are dense
