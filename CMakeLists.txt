@@ -20,6 +20,12 @@ endif()
 if(LNSLAB_TORCH)
   # Debian installs TorchConfig.cmake in /usr/lib/<triplet>/cmake/Torch, on the default path.
   find_package(Torch REQUIRED)
+  # LibTorch is a plugin (native/torch_plugin.hpp), a shared object holding the core too: code is
+  # position independent, without semantic interposition so that it optimises as in an executable.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
 endif()
 set(LNSLAB_MAPS "${CMAKE_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Folder with the MovingAI benchmark maps and scenarios (overridden at run time by LNSLAB_MAPS)")

@@ -56,22 +56,32 @@ add_executable(lnslab
   train_command.cpp
   collect_command.cpp
   nns_train_command.cpp
+  torch_plugin.cpp
 )
 # Trained models shipped with the project, for learned strategies given no --model.
-target_link_libraries(lnslab PRIVATE lnslab_eval lnslab_nns_data lnslab_core lnslab_svm_trainer lnslab_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(lnslab PRIVATE lnslab_eval lnslab_nns_data lnslab_core lnslab_svm_trainer lnslab_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
+                                     ${CMAKE_DL_LIBS})
 target_compile_definitions(lnslab PRIVATE LNSLAB_DEFAULT_MAPS="${LNSLAB_MAPS}"
                                           LNSLAB_DEFAULT_MODELS="${CMAKE_SOURCE_DIR}/maps/models"
                                           LNSLAB_FIGURES_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/report_figures.py")
 
-# Neural-LNS's network and its LibTorch runtime, for `lnslab` and the tests.
+# Neural-LNS's network and its LibTorch runtime, for the plugin and the tests.
 if(LNSLAB_TORCH)
   file(GLOB LNSLAB_TORCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nns/*.cpp)
   # The dataset file needs no LibTorch (`lnslab collect` works without it): lnslab_nns_data.
-  list(REMOVE_ITEM LNSLAB_TORCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nns/nns_dataset.cpp)
+  # The plugin's own parts (its entry point and `train nns`) are the plugin's alone.
+  set(LNSLAB_TORCH_PLUGIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nns/torch_plugin_entry.cpp ${CMAKE_CURRENT_SOURCE_DIR}/nns/nns_train_run.cpp)
+  list(REMOVE_ITEM LNSLAB_TORCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nns/nns_dataset.cpp ${LNSLAB_TORCH_PLUGIN_SOURCES})
   add_library(lnslab_torch STATIC ${LNSLAB_TORCH_SOURCES})
   target_include_directories(lnslab_torch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(lnslab_torch PUBLIC lnslab_core ${TORCH_LIBRARIES} PRIVATE lnslab_warnings)
   target_link_libraries(lnslab_torch PUBLIC lnslab_nns_data)
-  target_link_libraries(lnslab PRIVATE lnslab_torch)
-  target_compile_definitions(lnslab PRIVATE LNSLAB_HAS_TORCH=1)
+
+  # liblnslab_torch_plugin.so, which lnslab loads when a command needs LibTorch (torch_plugin.hpp).
+  # It exports its entry point only; the static libraries in it stay private to it.
+  add_library(lnslab_torch_plugin MODULE ${LNSLAB_TORCH_PLUGIN_SOURCES} progress_line.cpp)
+  set_target_properties(lnslab_torch_plugin PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_libraries(lnslab_torch_plugin PRIVATE lnslab_torch lnslab_warnings -Wl,--exclude-libs,ALL)
+  target_compile_definitions(lnslab PRIVATE LNSLAB_TORCH_PLUGIN_PATH="$<TARGET_FILE:lnslab_torch_plugin>")
+  add_dependencies(lnslab lnslab_torch_plugin)
 endif()

@@ -28,10 +28,8 @@
 #include "option_checks.hpp"
 #include "progress_line.hpp"
 #include "steady_clock.hpp"
+#include "torch_plugin.hpp"
 
-#ifdef LNSLAB_HAS_TORCH
-#include "nns/torch_runtime.hpp"
-#endif
 
 namespace lnslab::native {
 namespace {
@@ -97,7 +95,6 @@ struct PickRanks {
     }
 };
 
-#ifdef LNSLAB_HAS_TORCH
 // The model of --model, checked against what collect proposes.
 Result<NnsModel> read_ranked_model(const std::string& path, const NnsDatasetHeader& header, const Grid& grid) {
     Result<std::string> text = read_text_file(path);
@@ -115,7 +112,6 @@ Result<NnsModel> read_ranked_model(const std::string& path, const NnsDatasetHead
     }
     return model;
 }
-#endif
 
 }  // namespace
 
@@ -197,14 +193,15 @@ int run_collect(const CollectOptions& o) {
 
     if (o.advance_model && o.model_path.empty()) return fail_collect("--advance model needs --model");
     std::optional<NnsModel> ranked_model;
+    std::unique_ptr<NeuralRuntime> runtime;
     if (!o.model_path.empty()) {
-#ifdef LNSLAB_HAS_TORCH
+        const Result<const TorchPlugin*> plugin = torch_plugin();
+        if (!plugin.is_ok()) return fail_collect("--model needs LibTorch: " + plugin.message());
         Result<NnsModel> model = read_ranked_model(o.model_path, header, grid);
         if (!model.is_ok()) return fail_input(model.message());
         ranked_model = std::move(model).value();
-#else
-        return fail_collect("--model needs LibTorch, and this lnslab was built without it (LNSLAB_TORCH=OFF)");
-#endif
+        const std::string model_folder = std::filesystem::path(o.model_path).parent_path().string();
+        runtime = plugin.value()->make_runtime(model_folder.empty() ? "." : model_folder, 1);
     }
 
     std::optional<NnsDatasetWriter> writer;
@@ -237,10 +234,6 @@ int run_collect(const CollectOptions& o) {
                 header.replanner.c_str(), header.runs == 1 ? "" : "s", pooling.space, pooling.time, pooling.cutoff);
     std::fflush(stdout);
 
-#ifdef LNSLAB_HAS_TORCH
-    const std::string model_folder = std::filesystem::path(o.model_path).parent_path().string();
-    const TorchRuntime runtime(model_folder.empty() ? "." : model_folder);
-#endif
     PickRanks all_ranks;
     std::vector<double> scores;
     std::vector<int> order;
@@ -283,13 +276,11 @@ int run_collect(const CollectOptions& o) {
                                     o.ori ? LabelReplanner::kPbs : LabelReplanner::kPp);
         NnsInputBuilder builder(instance, pooling);
         std::unique_ptr<NeuralScorer> scorer;
-#ifdef LNSLAB_HAS_TORCH
         if (ranked_model) {
-            Result<std::unique_ptr<NeuralScorer>> loaded = runtime.load(*ranked_model, instance);
+            Result<std::unique_ptr<NeuralScorer>> loaded = runtime->load(*ranked_model, instance);
             if (!loaded.is_ok()) return fail_input(o.model_path + ": " + loaded.message());
             scorer = std::move(loaded).value();
         }
-#endif
         PickRanks scene_ranks;
         const std::int64_t initial_delay = state.delay();
         if (Status s = writer->begin_scene(scene_seed, builder.input()); !s.is_ok()) return fail_input(s.message());

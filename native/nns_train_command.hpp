@@ -5,9 +5,11 @@
 // the checkpoint it keeps beside the model. Only in builds with LibTorch (LNSLAB_TORCH).
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "nns/nns_trainer_options.hpp"
 
 namespace CLI {
@@ -33,8 +35,14 @@ struct TrainNnsOptions {
 /// Registers `nns` under the `train` subcommand `train`, filling `options` when parsed.
 CLI::App& add_train_nns_command(CLI::App& train, TrainNnsOptions& options);
 
-/// Runs `lnslab train nns`; returns the process exit code (a usage error in a build without
-/// LibTorch).
+/// Runs `lnslab train nns` through the LibTorch plugin (torch_plugin.hpp); returns the process
+/// exit code (a usage error when the plugin cannot be loaded).
 int run_train_nns(const TrainNnsOptions& options);
+
+/// Reports a usage error of `lnslab train nns`; returns its exit code.
+inline int fail_train_nns(const std::string& message) {
+    std::fprintf(stderr, "lnslab: error: %s (see 'lnslab train nns --help')\n", printable(message).c_str());
+    return kExitUsage;
+}
 
 }  // namespace lnslab::native

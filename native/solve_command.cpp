@@ -24,10 +24,8 @@
 #include "progress_line.hpp"
 #include "solve_report.hpp"
 #include "steady_clock.hpp"
+#include "torch_plugin.hpp"
 
-#ifdef LNSLAB_HAS_TORCH
-#include "nns/torch_runtime.hpp"
-#endif
 
 namespace lnslab::native {
 namespace {
@@ -174,17 +172,14 @@ int run_solve(const SolveOptions& o) {
     // A neural strategy's network runs on LibTorch, finding the weights beside the sidecar.
     std::unique_ptr<NeuralRuntime> neural;
     if (const StrategyEntry* strategy = find_strategy(config.value().lns.strategy); strategy != nullptr && strategy->neural) {
-#ifdef LNSLAB_HAS_TORCH
+        const Result<const TorchPlugin*> plugin = torch_plugin();
+        if (!plugin.is_ok()) return fail_usage("--strategy " + std::string(strategy->name) + " needs LibTorch: " + plugin.message());
         std::string folder = ".";
         for (const OptionFile& f : files) {
             if (f.option == kModelOption) folder = std::filesystem::path(f.path).parent_path().string();
         }
-        neural = std::make_unique<TorchRuntime>(folder.empty() ? "." : folder);
+        neural = plugin.value()->make_runtime(folder.empty() ? "." : folder, 1);
         config.value().lns.neural_runtime = neural.get();
-#else
-        return fail_usage("--strategy " + std::string(strategy->name) +
-                          " needs LibTorch, and this lnslab was built without it (LNSLAB_TORCH=OFF)");
-#endif
     }
     SteadyClock clock;
     Session session(clock);

@@ -164,13 +164,14 @@ if (!(j.auc >= j.final.delay * 0.3 - 1e-9)) throw new Error(`AUC ${j.auc} cut be
 ' "$work/wall.json" || failures=$((failures + 1))
 
 # Out of memory ends with a clear message and exit code 1, not an abort (not under sanitizers,
-# which reserve more address space than the limit allows). The limit leaves room for the shared
-# libraries (LibTorch's take about 500 MB of address space) but not for a 2048^2 instance.
+# which reserve more address space than the limit allows). The limit leaves room for lnslab and
+# its shared libraries (LibTorch is a plugin, not loaded here) but not for a 2048^2 instance,
+# which takes about 300 MB.
 if [ "$build_kind" != sanitized ]; then
   "$lnslab" gen map --type empty --width 2048 --height 2048 --out "$work/big.map" >/dev/null
   printf 'version 1\n0\tbig.map\t2048\t2048\t0\t0\t2047\t2047\t4094\n' >"$work/big.scen"
   expect 1 "lnslab: error: out of memory while" -- \
-    bash -c 'ulimit -v 700000 && exec "$@"' _ "$lnslab" solve --map "$work/big.map" --scen "$work/big.scen" --agents 1
+    bash -c 'ulimit -v 200000 && exec "$@"' _ "$lnslab" solve --map "$work/big.map" --scen "$work/big.scen" --agents 1
 fi
 
 # Generators write files the solver accepts.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "eval/eval_support.hpp"
@@ -186,6 +187,25 @@ TEST(TrainNnsCommand, TrainsResumesAndTheModelSolves) {
     EXPECT_EQ(run_lnslab(other, dir.file("log")), 2);
     EXPECT_NE(testing::read_file(dir.file("log")).find("the model ranks candidates of random-walk-prob M 8"), std::string::npos)
         << testing::read_file(dir.file("log"));
+}
+
+// LibTorch is a plugin: lnslab itself does not link it (every other run would pay its start-up),
+// and a copy of lnslab elsewhere still finds the plugin where the build put it.
+TEST(TorchPlugin, LoadedOnlyByTheCommandsThatNeedIt) {
+    testing::TempDir dir;
+    ASSERT_EQ(std::system(("ldd " + std::string(LNSLAB_CLI) + " > " + dir.file("ldd")).c_str()), 0);
+    const std::string libraries = testing::read_file(dir.file("ldd"));
+    EXPECT_EQ(libraries.find("libtorch"), std::string::npos) << libraries;
+    EXPECT_EQ(libraries.find("libc10"), std::string::npos) << libraries;
+
+    const std::string copy = dir.file("lnslab");
+    std::filesystem::copy_file(LNSLAB_CLI, copy);
+    const std::string command = copy + " train nns --data " + dir.file("missing.nns") + " --out " + dir.file("m.json") + " > " +
+                                dir.file("log") + " 2>&1";
+    EXPECT_NE(std::system(command.c_str()), 0);
+    const std::string log = testing::read_file(dir.file("log"));
+    EXPECT_EQ(log.find("LibTorch"), std::string::npos) << log;  // it got as far as reading the data
+    EXPECT_NE(log.find("missing.nns"), std::string::npos) << log;
 }
 
 #else

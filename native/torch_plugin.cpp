@@ -1,0 +1,56 @@
+#include "torch_plugin.hpp"
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+namespace lnslab::native {
+namespace {
+
+#ifdef LNSLAB_TORCH_PLUGIN_PATH
+// Where the plugin is looked for: beside the executable (a copied or installed lnslab with its
+// plugin), then where the build put it.
+std::vector<std::filesystem::path> plugin_candidates() {
+    std::vector<std::filesystem::path> out;
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    const std::filesystem::path built = LNSLAB_TORCH_PLUGIN_PATH;
+    if (!error) out.push_back(self.parent_path() / built.filename());
+    out.push_back(built);
+    return out;
+}
+
+Result<const TorchPlugin*> load_plugin() {
+    std::string why;
+    for (const std::filesystem::path& path : plugin_candidates()) {
+        if (!std::filesystem::exists(path)) continue;
+        void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (library == nullptr) {
+            why = dlerror();
+            continue;
+        }
+        using Entry = const TorchPlugin* (*)();
+        const auto entry = reinterpret_cast<Entry>(dlsym(library, kTorchPluginEntry));
+        if (entry == nullptr) return Status::error(path.string() + " is not lnslab's LibTorch plugin");
+        return entry();
+    }
+    if (!why.empty()) return Status::error("cannot load LibTorch: " + why);
+    return Status::error("LibTorch's plugin " + std::filesystem::path(LNSLAB_TORCH_PLUGIN_PATH).filename().string() +
+                         " is neither beside lnslab nor in " + std::filesystem::path(LNSLAB_TORCH_PLUGIN_PATH).parent_path().string());
+}
+#else
+Result<const TorchPlugin*> load_plugin() {
+    return Status::error("this lnslab was built without LibTorch (LNSLAB_TORCH=OFF)");
+}
+#endif
+
+}  // namespace
+
+Result<const TorchPlugin*> torch_plugin() {
+    static const Result<const TorchPlugin*> loaded = load_plugin();  // dlopen once per process
+    return loaded;
+}
+
+}  // namespace lnslab::native

@@ -1,0 +1,34 @@
+#pragma once
+/// @file torch_plugin.hpp
+/// LibTorch is in a plugin, liblnslab_torch.so, that the command line loads only when a command
+/// needs it (`solve --strategy nns|ori-nns`, `collect --model`, `train nns`). Linking LibTorch into
+/// `lnslab` itself cost every run about 0.7 s of start-up (its operator registry and the 280
+/// shared libraries Debian's build pulls in), including the many short runs an evaluation starts.
+
+#include <memory>
+#include <string>
+
+#include "lnslab/base/status.hpp"
+#include "lnslab/learn/neural_runtime.hpp"
+
+namespace lnslab::native {
+
+struct TrainNnsOptions;
+
+/// What the plugin provides, returned by its entry point kTorchPluginEntry.
+struct TorchPlugin {
+    /// The LibTorch runtime (nns/torch_runtime.hpp): weights files found in `folder`, LibTorch on
+    /// `threads` threads.
+    std::unique_ptr<NeuralRuntime> (*make_runtime)(const std::string& folder, int threads);
+    /// Runs `lnslab train nns`; returns the process exit code.
+    int (*train_nns)(const TrainNnsOptions& options);
+};
+
+/// Name of the plugin's entry point: extern "C" const TorchPlugin* lnslab_torch_plugin().
+inline constexpr const char* kTorchPluginEntry = "lnslab_torch_plugin";
+
+/// The plugin, loaded on the first call from beside the running executable, else from the build
+/// tree; or why it cannot be (a build without LibTorch, no plugin file, the loader's message).
+Result<const TorchPlugin*> torch_plugin();
+
+}  // namespace lnslab::native
