@@ -62,11 +62,15 @@ struct GoalSearch {
     std::unique_ptr<Cell[]> dense;       // dense mode: one cell per free index (plus the blocked slot)
     std::vector<Cell*> chunks;           // chunked mode: one square tile of the map per chunk, null where not reached
     std::vector<std::uint32_t> wide;     // distances >= kClosedLimit, by cell index (rare huge mazes)
-    // The search's open list, two buckets: cells to close at priority `priority` (a stack, so
-    // the search runs deep among equals and reaches the source early) and at the next priority.
-    // Cells are marked in the row while they wait, so each waits at most once per bucket;
-    // `later` is filtered when it fills with cells closed since (at the lower priority).
+    // The search's open list, two buckets: cells to close at priority `priority` and at the next
+    // priority. `now` is a queue (from now_head), so that within a priority cells close about in
+    // order of distance and a cell seen first from a farther neighbour, queued in `later`, is
+    // rarely closed at this priority after all (a stack reached the source sooner, but planners
+    // look beside the source next, which needs the whole priority closed anyway, and its `later`
+    // filled with such cells). Cells are marked in the row while they wait, so each waits at most
+    // once per bucket; `later` is filtered when it fills with cells closed since.
     std::vector<OpenCell> now;
+    std::size_t now_head = 0;
     std::vector<OpenCell> later;
     std::size_t later_filtered = 0;  // size of `later` after its last filtering
     int priority = 0;
@@ -204,6 +208,7 @@ struct DistanceRow::State {
         std::vector<Cell*>().swap(victim->chunks);
         std::vector<std::uint32_t>().swap(victim->wide);
         std::vector<OpenCell>().swap(victim->now);
+        victim->now_head = 0;
         std::vector<OpenCell>().swap(victim->later);
         victim->later_filtered = 0;
         victim->chunk_count = 0;
@@ -245,6 +250,15 @@ struct DistanceRow::State {
         const int width = grid->width();
         const int row = v / width;
         return std::abs(row - r.source / width) + std::abs(v - row * width - r.source % width);
+    }
+
+    // Trims a row's open lists to what they hold while its search waits for a lookup that needs
+    // more: a table keeps the lists of every row, and at their peak they are much longer.
+    static void pause(GoalSearch& r) {
+        r.now.erase(r.now.begin(), r.now.begin() + static_cast<std::ptrdiff_t>(r.now_head));
+        r.now_head = 0;
+        r.now.shrink_to_fit();
+        r.later.shrink_to_fit();
     }
 
     // Drops the entries of `later` whose cells were closed since they were queued.
@@ -296,14 +310,18 @@ struct DistanceRow::State {
         };
         int priority = r.priority;
         for (;;) {
-            if (r.now.empty()) {
+            if (r.now_head == r.now.size()) {
+                r.now.clear();
+                r.now_head = 0;
                 if (r.later.empty()) break;
                 r.now.swap(r.later);
                 r.later_filtered = 0;
                 priority += step;
+            } else if (r.now_head >= 4096 && 2 * r.now_head >= r.now.size()) {
+                r.now.erase(r.now.begin(), r.now.begin() + static_cast<std::ptrdiff_t>(r.now_head));
+                r.now_head = 0;
             }
-            const OpenCell c = r.now.back();
-            r.now.pop_back();
+            const OpenCell c = r.now[r.now_head++];
             const std::size_t i = kTiled ? c.key : static_cast<std::size_t>(free_index[c.key]);
             Cell* const here = at(i);
             if (closed(*here)) continue;  // closed already, at a distance no larger
@@ -369,12 +387,14 @@ struct DistanceRow::State {
             }
             if (i == target) {
                 r.priority = priority;
+                pause(r);
                 return;
             }
         }
         r.priority = priority;
         r.finished = true;
         std::vector<OpenCell>().swap(r.now);
+        r.now_head = 0;
         std::vector<OpenCell>().swap(r.later);
     }
 
