@@ -13,7 +13,7 @@ option(LNSLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(LNSLAB_FUZZ "Build only the core and the libFuzzer targets (clang), with ASan and UBSan" OFF)
 # LibTorch (Debian's libtorch-dev) for Neural-LNS in the native command line. Off where it cannot
 # work: libtorch is not built with sanitizers, and wasm has no LibTorch.
-option(LNSLAB_TORCH "Build Neural-LNS (LibTorch) into the native lnslab" ON)
+option(LNSLAB_TORCH "Build Neural-LNS (LibTorch) as the native lnslab's plugin" ON)
 if(EMSCRIPTEN OR LNSLAB_FUZZ OR LNSLAB_SANITIZE)
   set(LNSLAB_TORCH OFF)
 endif()

@@ -30,7 +30,6 @@
 #include "steady_clock.hpp"
 #include "torch_plugin.hpp"
 
-
 namespace lnslab::native {
 namespace {
 

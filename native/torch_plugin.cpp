@@ -25,7 +25,8 @@ std::vector<std::filesystem::path> plugin_candidates() {
 Result<const TorchPlugin*> load_plugin() {
     std::string why;
     for (const std::filesystem::path& path : plugin_candidates()) {
-        if (!std::filesystem::exists(path)) continue;
+        std::error_code missing;
+        if (!std::filesystem::exists(path, missing)) continue;
         void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (library == nullptr) {
             why = dlerror();
@@ -33,7 +34,14 @@ Result<const TorchPlugin*> load_plugin() {
         }
         using Entry = const TorchPlugin* (*)();
         const auto entry = reinterpret_cast<Entry>(dlsym(library, kTorchPluginEntry));
-        if (entry == nullptr) return Status::error(path.string() + " is not lnslab's LibTorch plugin");
+        if (entry == nullptr) {
+            why = path.string() + " is not lnslab's LibTorch plugin: it has no " + kTorchPluginEntry;
+            continue;
+        }
+        if (entry()->layout != kTorchPluginLayout) {
+            why = path.string() + " is the LibTorch plugin of another build of lnslab";
+            continue;
+        }
         return entry();
     }
     if (!why.empty()) return Status::error("cannot load LibTorch: " + why);

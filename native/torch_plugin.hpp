@@ -1,6 +1,6 @@
 #pragma once
 /// @file torch_plugin.hpp
-/// LibTorch is in a plugin, liblnslab_torch.so, that the command line loads only when a command
+/// LibTorch is in a plugin, liblnslab_torch_plugin.so, that the command line loads only when a command
 /// needs it (`solve --strategy nns|ori-nns`, `collect --model`, `train nns`). Linking LibTorch into
 /// `lnslab` itself cost every run about 0.7 s of start-up (its operator registry and the 280
 /// shared libraries Debian's build pulls in), including the many short runs an evaluation starts.
@@ -10,19 +10,27 @@
 
 #include "lnslab/base/status.hpp"
 #include "lnslab/learn/neural_runtime.hpp"
+#include "lnslab/learn/nns_model.hpp"
+#include "lnslab/search/instance.hpp"
+#include "nns_train_command.hpp"
 
 namespace lnslab::native {
 
-struct TrainNnsOptions;
-
 /// What the plugin provides, returned by its entry point kTorchPluginEntry.
 struct TorchPlugin {
+    /// kTorchPluginLayout of the plugin's build.
+    std::size_t layout;
     /// The LibTorch runtime (nns/torch_runtime.hpp): weights files found in `folder`, LibTorch on
     /// `threads` threads.
     std::unique_ptr<NeuralRuntime> (*make_runtime)(const std::string& folder, int threads);
     /// Runs `lnslab train nns`; returns the process exit code.
     int (*train_nns)(const TrainNnsOptions& options);
 };
+
+/// A fingerprint of the types that cross between lnslab and the plugin (each holds its own copy
+/// of the core), so that a plugin of another build is refused rather than misread.
+inline constexpr std::size_t kTorchPluginLayout =
+    ((sizeof(Instance) * 1009 + sizeof(NnsModel)) * 1009 + sizeof(TrainNnsOptions)) * 1009 + sizeof(TorchPlugin);
 
 /// Name of the plugin's entry point: extern "C" const TorchPlugin* lnslab_torch_plugin().
 inline constexpr const char* kTorchPluginEntry = "lnslab_torch_plugin";

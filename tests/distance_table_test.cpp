@@ -100,6 +100,15 @@ TEST(DistanceTable, ChunkedRowsMatchBreadthFirstAcrossTiles) {
     EXPECT_GT(table.evictions(), 0);
 }
 
+TEST(DistanceTable, NothingReachesABlockedGoal) {
+    const Grid g(3, 1, {1, 0, 1});
+    const std::vector<int> goals = {1};
+    for (const std::size_t budget : {kDefaultDistanceMemory, std::size_t{1}}) {
+        const DistanceTable table(shared(g), goals, budget);
+        for (int v = 0; v < 3; ++v) EXPECT_EQ(table.distance(0, v), kUnreachable) << "cell " << v << " budget " << budget;
+    }
+}
+
 TEST(DistanceTable, SearchesOnlyAsFarAsLookupsNeed) {
     const Grid g = generate_empty_map(1000, 1000).value();
     const std::vector<int> goals = {g.vertex(500, 500)};

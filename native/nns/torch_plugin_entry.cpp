@@ -1,4 +1,4 @@
-// The LibTorch plugin's entry point (torch_plugin.hpp): the only symbol liblnslab_torch.so exports.
+// The LibTorch plugin's entry point (torch_plugin.hpp): the only symbol liblnslab_torch_plugin.so exports.
 
 #include "nns/nns_train_run.hpp"
 #include "nns/torch_runtime.hpp"
@@ -11,7 +11,7 @@ std::unique_ptr<NeuralRuntime> make_torch_runtime(const std::string& folder, int
     return std::make_unique<TorchRuntime>(folder, threads);
 }
 
-constexpr TorchPlugin kPlugin{make_torch_runtime, run_train_nns_with_torch};
+constexpr TorchPlugin kPlugin{kTorchPluginLayout, make_torch_runtime, run_train_nns_with_torch};
 
 }  // namespace
 }  // namespace lnslab::native

@@ -34,9 +34,10 @@ using Cell = std::uint16_t;
 constexpr Cell kUnknown = DistanceRow::kStoredUnknown;
 constexpr Cell kLong = DistanceRow::kStoredLong;
 constexpr Cell kClosedLimit = DistanceRow::kStoredLimit;  // stored values below: distances
-constexpr Cell kBlocked = 0xFFFB;                          // a blocked cell, or one outside the map (tiles)
-constexpr Cell kOpenNow = 0xFFFC;                          // waiting in `now`
-constexpr Cell kOpenLater = 0xFFFD;                        // waiting in `later`
+constexpr Cell kBlocked = kClosedLimit;                    // a blocked cell, or one outside the map (tiles)
+constexpr Cell kOpenNow = kBlocked + 1;                    // waiting in `now`
+constexpr Cell kOpenLater = kOpenNow + 1;                  // waiting in `later`
+static_assert(kOpenLater + 1 == kLong && kLong + 1 == kUnknown, "settled() and closed() rely on this order");
 
 bool closed(Cell stored) { return stored < kClosedLimit || stored == kLong; }
 // A cell a search step must not queue: closed, blocked, or already waiting at this priority.
@@ -46,8 +47,8 @@ bool settled(Cell stored) { return stored <= kOpenNow || stored == kLong; }
 
 // A cell reached by a search, with the distance it was reached at. Its key is its vertex in
 // dense rows and its cell index in chunked rows (whose row and column the index gives by shifts;
-// cell indices fit in 32 bits on any map below 2^30 cells). Open lists are most of a large
-// table's memory beside its cells, hence 8 bytes.
+// cell indices fit in 32 bits on every map the loaders accept, sides up to kMaxMapSide). Open
+// lists are most of a large table's memory beside its cells, hence 8 bytes.
 struct OpenCell {
     std::uint32_t key;
     std::int32_t distance;
@@ -236,6 +237,10 @@ struct DistanceRow::State {
             std::fill(r.dense.get(), r.dense.get() + row_cells, kUnknown);
         }
         if (!dense) r.chunks.assign(index_cells >> chunk_bits, nullptr);
+        if (!grid->passable(r.goal)) {
+            r.finished = true;  // nothing reaches a blocked goal
+            return;
+        }
         const auto key = dense ? static_cast<std::size_t>(r.goal) : cell_index(r.goal, grid->free_index(r.goal));
         r.now.push_back({static_cast<std::uint32_t>(key), 0});
         r.priority = heuristic(r, r.goal);
@@ -252,13 +257,15 @@ struct DistanceRow::State {
         return std::abs(row - r.source / width) + std::abs(v - row * width - r.source % width);
     }
 
-    // Trims a row's open lists to what they hold while its search waits for a lookup that needs
-    // more: a table keeps the lists of every row, and at their peak they are much longer.
+    // Trims a row's open lists when their capacity is well past what they hold while its search
+    // waits for a lookup that needs more: a table keeps the lists of every row, and at their peak
+    // they are much longer.
     static void pause(GoalSearch& r) {
         r.now.erase(r.now.begin(), r.now.begin() + static_cast<std::ptrdiff_t>(r.now_head));
         r.now_head = 0;
-        r.now.shrink_to_fit();
-        r.later.shrink_to_fit();
+        for (std::vector<OpenCell>* list : {&r.now, &r.later}) {
+            if (list->capacity() > 2 * list->size() + 1024) list->shrink_to_fit();
+        }
     }
 
     // Drops the entries of `later` whose cells were closed since they were queued.
@@ -317,6 +324,7 @@ struct DistanceRow::State {
                 r.now.swap(r.later);
                 r.later_filtered = 0;
                 priority += step;
+                r.priority = priority;
             } else if (r.now_head >= 4096 && 2 * r.now_head >= r.now.size()) {
                 r.now.erase(r.now.begin(), r.now.begin() + static_cast<std::ptrdiff_t>(r.now_head));
                 r.now_head = 0;
@@ -386,12 +394,10 @@ struct DistanceRow::State {
                 if ((mask & Grid::kDown) != 0) neighbour(u + width, 1, 0);
             }
             if (i == target) {
-                r.priority = priority;
                 pause(r);
                 return;
             }
         }
-        r.priority = priority;
         r.finished = true;
         std::vector<OpenCell>().swap(r.now);
         r.now_head = 0;

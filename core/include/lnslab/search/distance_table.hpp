@@ -2,7 +2,8 @@
 /// @file distance_table.hpp
 /// Exact 4-connected shortest distances to each agent's goal, computed on demand: a row's BFS
 /// from its goal runs only as far as the lookups so far needed (as LaCAM's distance table does)
-/// and resumes when a lookup reaches past it. Distances take 2 bytes per cell reached.
+/// and resumes when a lookup reaches past it. Distances take 2 bytes a cell: per free cell of a
+/// dense row, per cell of each tile a chunked row has reached.
 ///
 /// Memory stays within a budget. When every row fits in it whole, rows are dense arrays over the
 /// free cells and a lookup of a cell already reached is two loads, as with a precomputed table.
