@@ -194,13 +194,12 @@ int run_collect(const CollectOptions& o) {
     std::optional<NnsModel> ranked_model;
     std::unique_ptr<NeuralRuntime> runtime;
     if (!o.model_path.empty()) {
-        const Result<const TorchPlugin*> plugin = torch_plugin();
-        if (!plugin.is_ok()) return fail_collect("--model needs LibTorch: " + plugin.message());
+        Result<std::unique_ptr<NeuralRuntime>> loaded = torch_runtime_for(o.model_path);
+        if (!loaded.is_ok()) return fail_collect("--model needs LibTorch: " + loaded.message());
+        runtime = std::move(loaded).value();
         Result<NnsModel> model = read_ranked_model(o.model_path, header, grid);
         if (!model.is_ok()) return fail_input(model.message());
         ranked_model = std::move(model).value();
-        const std::string model_folder = std::filesystem::path(o.model_path).parent_path().string();
-        runtime = plugin.value()->make_runtime(model_folder.empty() ? "." : model_folder, 1);
     }
 
     std::optional<NnsDatasetWriter> writer;

@@ -171,13 +171,13 @@ int run_solve(const SolveOptions& o) {
     // A neural strategy's network runs on LibTorch, finding the weights beside the sidecar.
     std::unique_ptr<NeuralRuntime> neural;
     if (const StrategyEntry* strategy = find_strategy(config.value().lns.strategy); strategy != nullptr && strategy->neural) {
-        const Result<const TorchPlugin*> plugin = torch_plugin();
-        if (!plugin.is_ok()) return fail_usage("--strategy " + std::string(strategy->name) + " needs LibTorch: " + plugin.message());
-        std::string folder = ".";
+        std::string model_path;
         for (const OptionFile& f : files) {
-            if (f.option == kModelOption) folder = std::filesystem::path(f.path).parent_path().string();
+            if (f.option == kModelOption) model_path = f.path;
         }
-        neural = plugin.value()->make_runtime(folder.empty() ? "." : folder, 1);
+        Result<std::unique_ptr<NeuralRuntime>> runtime = torch_runtime_for(model_path);
+        if (!runtime.is_ok()) return fail_usage("--strategy " + std::string(strategy->name) + " needs LibTorch: " + runtime.message());
+        neural = std::move(runtime).value();
         config.value().lns.neural_runtime = neural.get();
     }
     SteadyClock clock;

@@ -61,4 +61,11 @@ Result<const TorchPlugin*> torch_plugin() {
     return loaded;
 }
 
+Result<std::unique_ptr<NeuralRuntime>> torch_runtime_for(const std::string& model_path) {
+    const Result<const TorchPlugin*> plugin = torch_plugin();
+    if (!plugin.is_ok()) return plugin.status();
+    const std::string folder = std::filesystem::path(model_path).parent_path().string();
+    return plugin.value()->make_runtime(folder.empty() ? "." : folder, 1);
+}
+
 }  // namespace lnslab::native

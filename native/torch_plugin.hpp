@@ -39,4 +39,8 @@ inline constexpr const char* kTorchPluginEntry = "lnslab_torch_plugin";
 /// tree; or why it cannot be (a build without LibTorch, no plugin file, the loader's message).
 Result<const TorchPlugin*> torch_plugin();
 
+/// The plugin's runtime on one thread (LNS is single-threaded), finding weights beside the model
+/// sidecar at `model_path` (in "." when the path has no folder); or why LibTorch cannot be loaded.
+Result<std::unique_ptr<NeuralRuntime>> torch_runtime_for(const std::string& model_path);
+
 }  // namespace lnslab::native

@@ -261,11 +261,16 @@ struct DistanceRow::State {
     // waits for a lookup that needs more: a table keeps the lists of every row, and at their peak
     // they are much longer.
     static void pause(GoalSearch& r) {
-        r.now.erase(r.now.begin(), r.now.begin() + static_cast<std::ptrdiff_t>(r.now_head));
-        r.now_head = 0;
+        drop_taken_now(r);
         for (std::vector<OpenCell>* list : {&r.now, &r.later}) {
             if (list->capacity() > 2 * list->size() + 1024) list->shrink_to_fit();
         }
+    }
+
+    // Drops the entries of `now` already taken (before now_head).
+    static void drop_taken_now(GoalSearch& r) {
+        r.now.erase(r.now.begin(), r.now.begin() + static_cast<std::ptrdiff_t>(r.now_head));
+        r.now_head = 0;
     }
 
     // Drops the entries of `later` whose cells were closed since they were queued.
@@ -326,8 +331,7 @@ struct DistanceRow::State {
                 priority += step;
                 r.priority = priority;
             } else if (r.now_head >= 4096 && 2 * r.now_head >= r.now.size()) {
-                r.now.erase(r.now.begin(), r.now.begin() + static_cast<std::ptrdiff_t>(r.now_head));
-                r.now_head = 0;
+                drop_taken_now(r);
             }
             const OpenCell c = r.now[r.now_head++];
             const std::size_t i = kTiled ? c.key : static_cast<std::size_t>(free_index[c.key]);
@@ -383,7 +387,7 @@ struct DistanceRow::State {
                 if (column < last_column) neighbour(tile_column < side - 1, 1, 0, 1);
                 if (row < last_row) neighbour(tile_row < side - 1, side, 1, 0);
             } else {
-                const int u = row * width + column;
+                const auto u = static_cast<int>(c.key);
                 const std::uint8_t mask = g.neighbor_mask(u);
                 auto neighbour = [&](int v, int dr, int dc) __attribute__((always_inline)) {
                     open(dense_cells + free_index[v], static_cast<std::size_t>(v), dr, dc);
