@@ -9,7 +9,8 @@
 # alternately ROUNDS times (default 3); the table shows each one's median iterations per core
 # second, their ratio, peak RSS, and whether the hashes agree.
 # Environment: LNSLAB_MAPS (default ../shared/maps), SCALE (multiplies the iteration counts, default 1),
-# CASES ("map agents iterations;..." to override the six below).
+# CASES ("map agents iterations;..." to override the six below), BEFORE_BIN (an lnslab binary
+# already built from REV, to skip building it again).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 rev="${1:-69a7a72}"
@@ -19,8 +20,11 @@ scale="${SCALE:-1}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-echo "building $rev and the current tree ..." >&2
-before="$("$root/scripts/build-revision.sh" "$rev" "$work/before")"
+before="${BEFORE_BIN:-}"
+if [ -z "$before" ]; then
+  echo "building $rev and the current tree ..." >&2
+  before="$("$root/scripts/build-revision.sh" "$rev" "$work/before")"
+fi
 [ -f "$root/build/native/CMakeCache.txt" ] ||
   cmake -S "$root" -B "$root/build/native" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$root/build/native" --target lnslab >/dev/null

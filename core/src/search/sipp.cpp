@@ -42,6 +42,20 @@ Sipp::Sipp(const Instance& instance)
     push_open({f, h, arrival, id}, f);
 }
 
+// A state of this search at `v` that arrives by `t` lies in the free span containing t, so it
+// dominates every way into v from an expansion whose departures end at `latest`, if its span lasts
+// that long: then v's spans need not be looked up (the slot is most of a successor's cache misses).
+// Such skipped neighbours are not counted in PlannerStats::generated.
+inline bool Sipp::holds_through(int v, int t, int latest) const {
+    const VertexStates& states = at_vertex_[static_cast<std::size_t>(v)];
+    if (states.stamp != stamp_) return false;
+    for (int n = states.first; n != -1; n = nodes_[static_cast<std::size_t>(n)].next_at_vertex) {
+        const Node& node = nodes_[static_cast<std::size_t>(n)];
+        if (node.arrival <= t && t <= node.span_last) return node.span_last >= latest;
+    }
+    return false;
+}
+
 inline void Sipp::push_open(const OpenEntry& entry, int f) {
     if (f <= open_f_) {  // never below (f never decreases); were it, the heap would still order it
         open_.push(entry);
@@ -114,7 +128,8 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         for (std::size_t k = 0; k < next.size(); ++k) {
             const int v = next[k];
             const int hv = h.at(v, next_index[k]);
-            if (arrival + 1 > latest || !table.next_free_span(v, arrival + 1, span)) continue;
+            if (arrival + 1 > latest || holds_through(v, arrival + 1, latest)) continue;
+            if (!table.next_free_span(v, arrival + 1, span)) continue;
             while (span.first <= latest) {
                 int at = span.first;
                 // Arriving at `at` means leaving u at at-1; only a swap can still forbid it: the

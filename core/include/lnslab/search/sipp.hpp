@@ -85,6 +85,7 @@ private:
         }
     };
 
+    bool holds_through(int v, int t, int latest) const;
     void generate(const FreeSpan& span, int vertex, int arrival, int parent, int f, int h);
     void build_path(int goal_node, Path& path) const;
 
