@@ -42,10 +42,11 @@ Sipp::Sipp(const Instance& instance)
     push_open({f, h, arrival, id}, f);
 }
 
-// A state of this search at `v` that arrives by `t` lies in the free span containing t, so it
-// dominates every way into v from an expansion whose departures end at `latest`, if its span lasts
-// that long: then v's spans need not be looked up (the slot is most of a successor's cache misses).
-// Such skipped neighbours are not counted in PlannerStats::generated.
+// True when a state of this search at `v` lies in the free span containing `t` (arrival <= t <=
+// span_last; at most one does) and that span lasts through `latest`. Then the expansion could try
+// only arrival t at v (or none, after a swap), which the state rejects, so v's spans need not be
+// looked up (the slot is most of a successor's cache misses). Skipped neighbours are not counted
+// in PlannerStats::generated.
 inline bool Sipp::holds_through(int v, int t, int latest) const {
     const VertexStates& states = at_vertex_[static_cast<std::size_t>(v)];
     if (states.stamp != stamp_) return false;
