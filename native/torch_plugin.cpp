@@ -25,8 +25,8 @@ std::vector<std::filesystem::path> plugin_candidates() {
 Result<const TorchPlugin*> load_plugin() {
     std::string why;
     for (const std::filesystem::path& path : plugin_candidates()) {
-        std::error_code missing;
-        if (!std::filesystem::exists(path, missing)) continue;
+        std::error_code unreadable;  // a path that cannot be checked counts as absent
+        if (!std::filesystem::exists(path, unreadable)) continue;
         void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (library == nullptr) {
             why = dlerror();

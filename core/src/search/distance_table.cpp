@@ -208,10 +208,7 @@ struct DistanceRow::State {
         }
         std::vector<Cell*>().swap(victim->chunks);
         std::vector<std::uint32_t>().swap(victim->wide);
-        std::vector<OpenCell>().swap(victim->now);
-        victim->now_head = 0;
-        std::vector<OpenCell>().swap(victim->later);
-        victim->later_filtered = 0;
+        free_open_lists(*victim);
         victim->chunk_count = 0;
         victim->started = false;
         victim->finished = false;
@@ -265,6 +262,14 @@ struct DistanceRow::State {
         for (std::vector<OpenCell>* list : {&r.now, &r.later}) {
             if (list->capacity() > 2 * list->size() + 1024) list->shrink_to_fit();
         }
+    }
+
+    // Releases a row's open lists (its search finished or dropped).
+    static void free_open_lists(GoalSearch& r) {
+        std::vector<OpenCell>().swap(r.now);
+        r.now_head = 0;
+        std::vector<OpenCell>().swap(r.later);
+        r.later_filtered = 0;
     }
 
     // Drops the entries of `now` already taken (before now_head).
@@ -403,9 +408,7 @@ struct DistanceRow::State {
             }
         }
         r.finished = true;
-        std::vector<OpenCell>().swap(r.now);
-        r.now_head = 0;
-        std::vector<OpenCell>().swap(r.later);
+        free_open_lists(r);
     }
 
     // Distance of vertex `v` (with free index `free_index`) in row `row`, searching as needed.
