@@ -22,6 +22,7 @@
 #include "lnslab/lns/session.hpp"
 #include "option_checks.hpp"
 #include "progress_line.hpp"
+#include "sampled_cpu_clock.hpp"
 #include "solve_report.hpp"
 #include "steady_clock.hpp"
 #include "torch_plugin.hpp"
@@ -180,8 +181,12 @@ int run_solve(const SolveOptions& o) {
         neural = std::move(runtime).value();
         config.value().lns.neural_runtime = neural.get();
     }
+    // Core time is CPU time, so the machine's other work and a stopped process do not use up
+    // the budget; not with a network, whose threads would each be counted.
+    SampledCpuClock cpu_clock;
     SteadyClock clock;
-    Session session(clock);
+    const Clock& core_clock = neural ? static_cast<const Clock&>(clock) : cpu_clock;
+    Session session(RunClocks(core_clock, clock));
     current_activity() = "loading the instance";
     if (Status s = session.load(map_text.value(), scen_text.value(), o.agents); !s.is_ok()) return fail_input(s.message());
     if (Status s = session.configure(config.value()); !s.is_ok()) {

@@ -154,6 +154,32 @@ TEST(Lns, WallClockBudgetIntegratesOverWallTimeUpToTheLimit) {
     EXPECT_GE(lns->area_under_curve(), static_cast<double>(lns->delay()) * 0.2);
 }
 
+TEST(Lns, TheCoreClockTimesTheWorkAndTheWallClockTheElapsedTime) {
+    // The core clock moves 1 ms per read, the wall clock not at all.
+    const testing::SolvedInstance fixture = testing::solved_random_instance(24, 10.0, 150, 8);
+    testing::SteppingClock core;
+    ManualClock wall;
+    LnsOptions options;
+    options.time_limit = 0.05;
+    auto lns = std::move(Lns::create(fixture.instance, fixture.solution, options, RunClocks(core, wall))).value();
+    while (lns->iterate()) {
+        EXPECT_EQ(lns->last_iteration().wall_time, 0.0);
+    }
+    EXPECT_EQ(lns->stop_reason(), StopReason::kTimeLimit);
+    EXPECT_GE(lns->core_time(), 0.05);
+    EXPECT_EQ(lns->wall_time(), 0.0);
+
+    // A wall budget ignores the core clock: only the iteration limit stops this run.
+    options.budget_clock = BudgetClock::kWall;
+    options.max_iterations = 100;
+    lns = std::move(Lns::create(fixture.instance, fixture.solution, options, RunClocks(core, wall))).value();
+    while (lns->iterate()) {
+    }
+    EXPECT_EQ(lns->stop_reason(), StopReason::kIterationLimit);
+    EXPECT_GT(lns->core_time(), 0.05);
+    EXPECT_GT(lns->accepted_iterations(), 0) << "replans ran to the end: their deadline is on the wall clock";
+}
+
 TEST(Lns, StopsAtOnceWhenTheSolutionIsOptimal) {
     const testing::SolvedInstance lone = testing::solved_random_instance(8, 0.0, 1, 2);
     ManualClock clock;

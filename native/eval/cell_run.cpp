@@ -112,6 +112,9 @@ AttemptOutcome finish_cell(const StartedCell& run, const ChildExit& exit, EndCau
     if (cause == EndCause::kInterrupted) {
         o.status = CellStatus::kInterrupted;
         o.message = "lnslab eval was stopped";
+    } else if (cause == EndCause::kStalled) {
+        o.status = CellStatus::kInterrupted;
+        o.message = "the machine stalled while it ran, and its clocks may have counted the stall";
     } else if (cause == EndCause::kGuard) {
         o.status = CellStatus::kTimeout;
         o.message = "killed by the wall-clock guard after " + format_number(run.cell.guard_s) + " s";

@@ -30,6 +30,7 @@ enum class EndCause {
     kExited,       ///< on its own
     kGuard,        ///< killed by the wall-clock guard
     kInterrupted,  ///< killed because lnslab eval was asked to stop
+    kStalled,      ///< killed, or ended, while the machine stalled: its clocks may have counted it
 };
 
 /// The outcome of `run`, which ended with `exit` (`now` in monotonic seconds). A finished initial

@@ -351,6 +351,7 @@ Result<Plan> parse_plan(const std::string& text, const PlanContext& context) {
     std::int64_t retries = plan.retries;
     if (Status s = read_integer(f, "retries", retries, 0); !s.is_ok()) return s;
     plan.retries = static_cast<int>(std::min<std::int64_t>(retries, 1000));
+    if (Status s = read_number(f, "stall_limit_s", plan.stall_limit_s, 0.0, false); !s.is_ok()) return s;
 
     std::string run_dir = (fs::path("runs") / plan.name).string();
     if (Status s = read_string(f, "run_dir", run_dir); !s.is_ok()) return s;

@@ -61,6 +61,9 @@ struct Plan {
     double guard_factor = 2.0;           ///< wall-clock guard: factor × budget + slack
     double guard_slack_s = 60.0;
     int retries = 2;                     ///< further attempts after a failure
+    /// A hold-up of lnslab eval itself longer than this (seconds; 0: never) means the machine
+    /// stalled, and the runs' clocks may have counted the stall: the runs in flight run again.
+    double stall_limit_s = 1.0;
 
     /// Attempts a run may use in all.
     int max_attempts() const { return 1 + retries; }

@@ -54,6 +54,18 @@ void ProgressBar::finished(const std::string& key, const AttemptOutcome& o, doub
     if (terminal_) draw(last_running_, last_remaining_s_, last_jobs_);
 }
 
+void ProgressBar::stalled(double seconds, int runs) {
+    clear_bar();
+    if (runs == 0) {
+        std::fprintf(stderr, "the machine stalled for %.1f s; the runs in flight have been restarted too often and go on\n", seconds);
+    } else {
+        std::fprintf(stderr, "the machine stalled for %.1f s; the %d run%s in flight may have counted it and run%s again\n", seconds,
+                     runs, runs == 1 ? "" : "s", runs == 1 ? "s" : "");
+    }
+    std::fflush(stderr);
+    if (terminal_) draw(last_running_, last_remaining_s_, last_jobs_);
+}
+
 void ProgressBar::tick(int running, double remaining_s, int jobs) {
     last_running_ = running;
     last_remaining_s_ = remaining_s;

@@ -17,6 +17,9 @@ public:
 
     /// Reports that `key` ended with `outcome`; `estimate_s` is what the plan expected it to take.
     void finished(const std::string& key, const AttemptOutcome& outcome, double estimate_s);
+    /// Reports that the machine stalled for `seconds` and `runs` of the runs in flight run again
+    /// (0: all of them had been restarted too often).
+    void stalled(double seconds, int runs);
     /// Redraws the bar (terminal only, at most a few times a second) with `running` runs in flight
     /// and `remaining_s` estimated seconds of work left across `jobs` processes. The ETA scales
     /// the estimate by how long finished runs took against theirs (iteration limits end early).

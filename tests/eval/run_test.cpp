@@ -1,10 +1,12 @@
 // lnslab eval runs for real: each cell a child `lnslab solve` from its stored initial state;
 // failures classified (crashed, failed, oom, timeout, unsolved, no-initial) and retried up to the
 // limit; a run killed with SIGKILL or stopped with SIGTERM leaves a consistent database and a
-// rerun completes it with the same rows as an uninterrupted run.
+// rerun completes it with the same rows as an uninterrupted run; a stall of the whole machine
+// reruns the runs it touched.
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -295,6 +297,61 @@ TEST(EvalRun, OneRunnerPerRunFolder) {
     EXPECT_EQ(read_file(dir.file("second.log")), "lnslab: error: another lnslab eval is using the run folder '" + dir.file("run") + "'\n");
     kill(first.value(), SIGTERM);
     native::wait_child(first.value());
+}
+
+// The processes whose parent is `pid`.
+std::vector<pid_t> children_of(pid_t pid) {
+    std::vector<pid_t> children;
+    for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        // /proc/<pid>/stat: "pid (command) state ppid ..."; the command may hold spaces.
+        const std::string stat = read_file(entry.path().string() + "/stat");
+        const std::size_t close = stat.rfind(')');
+        if (close == std::string::npos) continue;
+        int parent = 0;
+        if (std::sscanf(stat.c_str() + close + 1, " %*c %d", &parent) == 1 && parent == pid) {
+            children.push_back(static_cast<pid_t>(std::stoi(name)));
+        }
+    }
+    return children;
+}
+
+TEST(EvalRun, AMachineStallRestartsTheRunsInFlight) {
+    TempDir dir;
+    write_file(dir.file("plan.json"), bundled_plan(R"("scenarios": [1], "stall_limit_s": 0.5,
+        "methods": [{"name": "RW", "strategy": "random-walk", "sizes": [4]}], "time_limits": [3])"));
+    std::vector<std::string> argv = {lnslab_binary()};
+    for (const std::string& a : eval_args(dir, "run")) argv.push_back(a);
+    Result<pid_t> eval = native::spawn_child(argv, dir.file("log"), 0);
+    ASSERT_TRUE(eval.is_ok());
+    const std::string key = "lns/lnslab-random-32-32-15/a100/s1/seed0/lns2/RW/m4/t3";
+    const std::string db = dir.file("run/results.sqlite");
+    auto cell_running = [&]() {
+        if (!fs::exists(db)) return false;
+        const auto rows = rows_by_key(db);
+        const auto it = rows.find(key);
+        return it != rows.end() && it->second.status == CellStatus::kRunning;
+    };
+    for (int waited = 0; waited < 3000 && !cell_running(); ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_TRUE(cell_running()) << read_file(dir.file("log"));
+    // A stall of the whole machine: the runner and its run stop, then go on as if nothing happened.
+    std::vector<pid_t> stopped = children_of(eval.value());
+    ASSERT_FALSE(stopped.empty());
+    stopped.push_back(eval.value());
+    for (const pid_t p : stopped) kill(p, SIGSTOP);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    for (const pid_t p : stopped) kill(p, SIGCONT);
+    const native::ChildExit exit = native::wait_child(eval.value());
+    const std::string log = read_file(dir.file("log"));
+    EXPECT_FALSE(exit.signaled);
+    EXPECT_EQ(exit.code, 0) << log;
+    EXPECT_NE(log.find("the machine stalled for "), std::string::npos) << log;
+    EXPECT_NE(log.find("the 1 run in flight may have counted it and runs again"), std::string::npos) << log;
+    EXPECT_NE(log.find("interrupted " + key + "  the machine stalled while it ran"), std::string::npos) << log;
+    const CellRow row = rows_by_key(db).at(key);
+    EXPECT_EQ(row.status, CellStatus::kDone);
+    EXPECT_EQ(row.attempts, 1) << "the stalled attempt is not counted";
 }
 
 TEST(EvalRun, AProfileNeedsASolverThatHasIt) {

@@ -57,7 +57,7 @@ Status check_lns_options(const LnsOptions& options) {
 }
 
 Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution initial, const LnsOptions& options,
-                                         const Clock& clock, std::unique_ptr<NeighborhoodStrategy> strategy) {
+                                         RunClocks clocks, std::unique_ptr<NeighborhoodStrategy> strategy) {
     if (Status s = check_lns_options(options); !s.is_ok()) return s;
     if (static_cast<int>(initial.size()) != instance.agent_count()) {
         return Status::error("initial solution has " + std::to_string(initial.size()) + " paths for " +
@@ -66,10 +66,10 @@ Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution init
     for (const Path& p : initial) {
         if (p.empty()) return Status::error("initial solution has an empty path");
     }
-    std::unique_ptr<Lns> lns(new Lns(instance, std::move(initial), options, clock));
+    std::unique_ptr<Lns> lns(new Lns(instance, std::move(initial), options, clocks));
     if (!strategy) {
         Result<std::unique_ptr<NeighborhoodStrategy>> made =
-            make_strategy(options.strategy, instance, options.options, &clock, options.neural_runtime);
+            make_strategy(options.strategy, instance, options.options, clocks.core, options.neural_runtime);
         if (!made.is_ok()) return made.status();
         strategy = std::move(made).value();
     }
@@ -80,9 +80,10 @@ Result<std::unique_ptr<Lns>> Lns::create(const Instance& instance, Solution init
     return lns;
 }
 
-Lns::Lns(const Instance& instance, Solution initial, const LnsOptions& options, const Clock& clock)
+Lns::Lns(const Instance& instance, Solution initial, const LnsOptions& options, RunClocks clocks)
     : instance_(instance),
-      clock_(clock),
+      core_clock_(*clocks.core),
+      wall_clock_(*clocks.wall),
       options_(options),
       rng_(options.seed),
       table_(instance.grid().cell_count()),
@@ -90,7 +91,7 @@ Lns::Lns(const Instance& instance, Solution initial, const LnsOptions& options, 
       delays_(static_cast<std::size_t>(instance.agent_count())) {
     sum_of_costs_ = load_solution(instance, solution_, table_, delays_);
     last_.old_sum_of_costs = last_.new_sum_of_costs = sum_of_costs_;
-    wall_start_ = clock.now_seconds();
+    wall_start_ = wall_clock_.now_seconds();
     curve_.push_back({0.0, 0.0, 0, delay()});
 }
 
@@ -104,10 +105,10 @@ StopReason Lns::stop_reason() const {
 
 bool Lns::iterate() {
     if (finished()) return false;
-    const double began = clock_.now_seconds();
+    const double began = core_clock_.now_seconds();
     // Replanning may not outlast the time budget: pass the rest of it as a deadline.
     const double remaining = options_.time_limit - budget_used();
-    const Deadline deadline(clock_, remaining);
+    const Deadline deadline(budget_clock(), remaining);
 
     IterationRecord record;
     record.index = last_.index + 1;
@@ -124,7 +125,7 @@ bool Lns::iterate() {
         selected = strategy_->select(view, options_.neighborhood_size, rng_, neighborhood_);
         record.strategy = strategy_->last_choice();
     }
-    const double chosen = clock_.now_seconds();
+    const double chosen = core_clock_.now_seconds();
     if (!all_agents) record.prediction_us = strategy_->last_prediction_seconds() * 1e6;
 
     if (selected && !neighborhood_.empty()) {
@@ -134,7 +135,7 @@ bool Lns::iterate() {
         for (;;) {
             const bool accepted =
                 std::isinf(cap) ? replan_neighborhood(deadline, !all_agents, record)
-                                : replan_neighborhood(Deadline(clock_, std::min(cap, deadline.remaining())), true, record);
+                                : replan_neighborhood(Deadline(budget_clock(), std::min(cap, deadline.remaining())), true, record);
             if (accepted || all_agents || deadline.expired() || !strategy_->next_candidate(neighborhood_)) break;
         }
         if (!all_agents) record.strategy = strategy_->last_choice();
@@ -143,14 +144,15 @@ bool Lns::iterate() {
         ++failed_selections_;
         if (!all_agents) strategy_failure_ = strategy_->failure();
     }
-    const double ended = clock_.now_seconds();
+    const double ended = core_clock_.now_seconds();
 
     core_time_ += ended - began;
     selection_time_ += chosen - began;
     prediction_time_ += record.prediction_us * 1e-6;
     neighborhoods_tried_ += record.tries;
     record.core_time = core_time_;
-    record.wall_time = ended - wall_start_;
+    // One clock for both: reuse the reading (a test's stepping clock moves at every read).
+    record.wall_time = &wall_clock_ == &core_clock_ ? ended - wall_start_ : wall_time();
     record.new_sum_of_costs = sum_of_costs_;
     record.selection_us = (chosen - began) * 1e6;
     record.replan_us = (ended - chosen) * 1e6;

@@ -40,7 +40,7 @@ Status Session::configure(const SessionConfig& config) {
     std::unique_ptr<NeighborhoodStrategy> checked;
     if (instance_) {
         Result<std::unique_ptr<NeighborhoodStrategy>> strategy =
-            make_strategy(config.lns.strategy, *instance_, config.lns.options, &clock_, config.lns.neural_runtime);
+            make_strategy(config.lns.strategy, *instance_, config.lns.options, clocks_.core, config.lns.neural_runtime);
         if (!strategy.is_ok()) return strategy.status();
         checked = std::move(strategy).value();
     }
@@ -55,7 +55,7 @@ Status Session::start() {
     initial_.reset();
     Rng rng(Rng::derive_seed(config_.seed, kInitialStream));
     Solution solution;
-    const Status solved = solve_initial(config_.initial_solver, *instance_, rng, Deadline(clock_, config_.initial_time_limit),
+    const Status solved = solve_initial(config_.initial_solver, *instance_, rng, Deadline(*clocks_.core, config_.initial_time_limit),
                                         solution, initial_stats_, config_.lns.options);
     if (!solved.is_ok()) return solved;
     return start_from(std::move(solution));
@@ -75,7 +75,7 @@ Status Session::start_from(Solution initial) {
     LnsOptions options = config_.lns;
     options.seed = Rng::derive_seed(config_.seed, kLnsStream);
     // A strategy serves one search: the one configure() built, then new ones.
-    Result<std::unique_ptr<Lns>> created = Lns::create(*instance_, initial, options, clock_, std::move(checked_strategy_));
+    Result<std::unique_ptr<Lns>> created = Lns::create(*instance_, initial, options, clocks_, std::move(checked_strategy_));
     if (!created.is_ok()) return created.status();
     initial_ = std::move(initial);
     lns_ = std::move(created).value();
@@ -87,7 +87,7 @@ Result<StepReport> Session::step(double budget_seconds, std::int64_t max_iterati
     StepReport report;
     const std::int64_t delay_before = lns_->delay();
     const std::int64_t accepted_before = lns_->accepted_iterations();
-    const Deadline deadline(clock_, budget_seconds);
+    const Deadline deadline(*clocks_.wall, budget_seconds);
     while ((max_iterations < 0 || report.iterations_done < max_iterations) && lns_->iterate()) {
         ++report.iterations_done;
         if (deadline.expired()) break;

@@ -26,6 +26,18 @@ private:
     double now_ = 0.0;
 };
 
+/// The two clocks of a search: `core` times its work (neighborhood selection, replanning, the
+/// initial solver), `wall` the time that passes. A front end may pass a CPU-time clock as `core`
+/// so that a budget does not shrink when other processes take the cores; one clock can be both.
+struct RunClocks {
+    /// One clock for both (implicit: wherever a Clock was enough, it still is).
+    RunClocks(const Clock& clock) : core(&clock), wall(&clock) {}  // NOLINT(google-explicit-constructor)
+    /// Work on `core_clock`, elapsed time on `wall_clock`.
+    RunClocks(const Clock& core_clock, const Clock& wall_clock) : core(&core_clock), wall(&wall_clock) {}
+    const Clock* core;  ///< times the work
+    const Clock* wall;  ///< times what passes
+};
+
 /// A point in time after which work should stop. An infinite budget never expires.
 class Deadline {
 public:

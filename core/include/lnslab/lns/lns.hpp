@@ -84,13 +84,15 @@ enum class StopReason { kRunning, kTimeLimit, kIterationLimit, kOptimal, kStrate
 /// An anytime LNS search over one instance.
 class Lns {
 public:
-    /// Starts a search from `initial` (one valid trimmed path per agent). `instance` and `clock`
-    /// are kept by reference. Fails on bad options (neighborhood size < 1, negative time limit) or
+    /// Starts a search from `initial` (one valid trimmed path per agent). `instance` and the
+    /// clocks are kept by reference; the core clock times selection and replanning, the wall clock
+    /// the time that passes. Fails on bad options (neighborhood size < 1, negative time limit) or
     /// a solution of the wrong size. `strategy`, when given, is the strategy options.strategy
-    /// names, built for `instance` with options.options, `clock` and options.neural_runtime and
-    /// not used yet (Session builds it once to check its options); null: built here.
+    /// names, built for `instance` with options.options, the core clock and
+    /// options.neural_runtime and not used yet (Session builds it once to check its options);
+    /// null: built here.
     static Result<std::unique_ptr<Lns>> create(const Instance& instance, Solution initial, const LnsOptions& options,
-                                               const Clock& clock,
+                                               RunClocks clocks,
                                                std::unique_ptr<NeighborhoodStrategy> strategy = nullptr);
 
     Lns(const Lns&) = delete;
@@ -156,7 +158,7 @@ public:
         return core_time_ > 0.0 ? static_cast<double>(iterations()) / core_time_ : 0.0;
     }
     /// Wall seconds since the search started.
-    double wall_time() const { return clock_.now_seconds() - wall_start_; }
+    double wall_time() const { return wall_clock_.now_seconds() - wall_start_; }
     /// Delay-versus-time points: the initial solution at time 0, then every improvement.
     const std::vector<CurvePoint>& curve() const { return curve_; }
     /// Area under the delay curve over the budget clock's time (core or wall), up to the time
@@ -172,14 +174,17 @@ public:
     const PlannerStats& planner_stats() const { return replanner_->planner_stats(); }
 
 private:
-    Lns(const Instance& instance, Solution initial, const LnsOptions& options, const Clock& clock);
+    Lns(const Instance& instance, Solution initial, const LnsOptions& options, RunClocks clocks);
 
     double budget_used() const { return options_.budget_clock == BudgetClock::kCore ? core_time_ : wall_time(); }
+    /// The clock the time limit counts on.
+    const Clock& budget_clock() const { return options_.budget_clock == BudgetClock::kCore ? core_clock_ : wall_clock_; }
     bool replan_neighborhood(const Deadline& deadline, bool observed, IterationRecord& record);
     void commit(std::int64_t old_cost);
 
     const Instance& instance_;
-    const Clock& clock_;
+    const Clock& core_clock_;
+    const Clock& wall_clock_;
     LnsOptions options_;
     Rng rng_;
     std::unique_ptr<NeighborhoodStrategy> strategy_;

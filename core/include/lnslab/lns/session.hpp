@@ -36,8 +36,9 @@ struct StepReport {
 /// One instance, one configuration, one anytime search.
 class Session {
 public:
-    /// A session reading time from `clock` (kept by reference).
-    explicit Session(const Clock& clock) : clock_(clock) {}
+    /// A session timing its work on `clocks.core` and stepping on `clocks.wall` (both kept by
+    /// reference; one clock can be both).
+    explicit Session(RunClocks clocks) : clocks_(clocks) {}
 
     /// Parses a MovingAI map and scenario and takes the first `agents` agents. Drops any search.
     Status load(std::string_view map_text, std::string_view scenario_text, int agents);
@@ -75,7 +76,7 @@ public:
     const SessionConfig& config() const { return config_; }
 
 private:
-    const Clock& clock_;
+    RunClocks clocks_;
     SessionConfig config_;
     std::optional<Instance> instance_;
     std::optional<Solution> initial_;
