@@ -9,6 +9,7 @@
 #include <memory>
 #include <span>
 
+#include "cpu_clock.hpp"
 #include "exit_codes.hpp"
 #include "file_io.hpp"
 #include "iteration_log.hpp"
@@ -22,7 +23,6 @@
 #include "lnslab/lns/session.hpp"
 #include "option_checks.hpp"
 #include "progress_line.hpp"
-#include "sampled_cpu_clock.hpp"
 #include "solve_report.hpp"
 #include "steady_clock.hpp"
 #include "torch_plugin.hpp"

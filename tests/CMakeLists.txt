@@ -44,7 +44,7 @@ add_executable(lnslab_tests
   paths_format_test.cpp
   prioritized_planning_test.cpp
   rng_test.cpp
-  sampled_cpu_clock_test.cpp
+  cpu_clock_test.cpp
   scenario_format_test.cpp
   session_test.cpp
   sipp_test.cpp

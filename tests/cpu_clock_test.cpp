@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <thread>
 
-#include "sampled_cpu_clock.hpp"
+#include "cpu_clock.hpp"
 
 namespace lnslab::native {
 namespace {
