@@ -15,7 +15,6 @@ constexpr int kF = ContextualStrategy::kFeatures;
 constexpr double kRidge = 1.0;              // lambda: the prior's weight on theta = 0
 constexpr double kAverageWeight = 0.01;     // weight of the newest value in the running averages
 constexpr double kArmWorkWeight = 0.1;      // the same for a pair's own work, which changes less
-constexpr double kStagnationHalf = 100.0;   // iterations without improvement at which stagnation is 1/2
 
 constexpr std::size_t at(int row, int column) { return static_cast<std::size_t>(row * kF + column); }
 
@@ -114,8 +113,7 @@ void ContextualStrategy::refresh_delay_features(const SearchView& view) {
 
 int ContextualStrategy::choose_arm(const SearchView& view, Rng& rng) {
     refresh_delay_features(view);
-    const double stagnation = static_cast<double>(since_improvement_) / (static_cast<double>(since_improvement_) + kStagnationHalf);
-    context_ = {1.0, delay_ / initial_delay_, delayed_share_, stagnation};
+    context_ = {1.0, delay_ / initial_delay_, delayed_share_};
     double best = -1e300;
     for (int arm = 0; arm < static_cast<int>(models_.size()); ++arm) {
         const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, exploration_, rng);
@@ -134,7 +132,6 @@ bool ContextualStrategy::select(const SearchView& view, int size, Rng& rng, std:
     const std::size_t sizes = sizes_.size();
     NeighborhoodStrategy& heuristic = *heuristics_[static_cast<std::size_t>(arm_) / sizes];
     if (!heuristic.select(view, sizes_[static_cast<std::size_t>(arm_) % sizes], rng, agents)) {
-        ++since_improvement_;
         learn(0.0);
         return false;
     }
@@ -149,7 +146,6 @@ std::string_view ContextualStrategy::last_choice() const {
 }
 
 void ContextualStrategy::observe(const NeighborhoodOutcome& outcome) {
-    since_improvement_ = outcome.improvement > 0 ? 0 : since_improvement_ + 1;
     // Work: single-agent search expansions plus the path steps removed and reinserted, which
     // together explain over 90% of an iteration's time on the benchmark maps and, unlike a
     // clock, are the same on every run.

@@ -19,8 +19,8 @@ namespace lnslab {
 /// The contextual strategy (`--strategy contextual`).
 class ContextualStrategy final : public NeighborhoodStrategy {
 public:
-    /// Context features: bias, remaining delay share, delayed-agent share, stagnation.
-    static constexpr int kFeatures = 4;
+    /// Context features: bias, remaining delay share, delayed-agent share.
+    static constexpr int kFeatures = 3;
     /// Its options: contextual-heuristics, contextual-sizes, contextual-exploration,
     /// contextual-memory, and those of its walks.
     static constexpr std::string_view kHeuristicNames[] = {"random-walk", "random-walk-prob", "intersection", "random"};
@@ -95,7 +95,6 @@ private:
     double initial_delay_ = -1.0;
     double delay_ = 0.0;
     double delayed_share_ = 1.0;
-    std::int64_t since_improvement_ = 0;
     std::int64_t path_steps_ = 0;   // of the chosen agents: part of the work of their replan
     double mean_work_ = 0.0;        // average work of an iteration, any arm
     double gain_scale_ = 0.0;       // average positive relative gain, for normalisation
