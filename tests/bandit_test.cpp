@@ -269,5 +269,33 @@ TEST_F(BanditStrategyTest, ContextualFindsTheBestArmOfEachContext) {
     EXPECT_GT(right_late, late * 9 / 10);
 }
 
+TEST_F(BanditStrategyTest, ContextualPairsTackleWithItsSizes) {
+    // TACKLE's pairs are named after the option, not after the walk TACKLE ends in.
+    testing::ViewHolder holder(instance(), solution());
+    OptionValues values;
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[0], "random-walk-prob,tackle").is_ok());
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[1], "3,5").is_ok());
+    ASSERT_TRUE(values.set(kTopKOption, "4").is_ok());
+    const OptionReader reader(ContextualStrategy::kOptions, values);
+    ContextualStrategy bandit(StrategyContext{instance(), reader});
+    const ArmReport arms = bandit.arms();
+    ASSERT_EQ(arms.names.size(), 4u);
+    EXPECT_EQ(arms.names[2], "tackle/3");
+    EXPECT_EQ(arms.names[3], "tackle/5");
+    Rng rng(12);
+    std::vector<int> agents;
+    int tackle_choices = 0;
+    for (int i = 0; i < 200; ++i) {
+        const bool selected = bandit.select(holder.view(), 8, rng, agents);
+        const bool tackle = bandit.last_choice() == "tackle";
+        tackle_choices += tackle;
+        if (!selected) continue;
+        if (tackle) EXPECT_LE(agents.size(), 5u);  // the pair's size, not select()'s 8
+        bandit.observe({i % 4 == 0 ? 1 : 0, static_cast<int>(agents.size()), 10});
+    }
+    EXPECT_GT(tackle_choices, 0);
+    EXPECT_EQ(bandit.arms().choices[2] + bandit.arms().choices[3], tackle_choices);
+}
+
 }  // namespace
 }  // namespace lnslab

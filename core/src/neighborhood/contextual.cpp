@@ -7,6 +7,7 @@
 #include "neighborhood/random_agents.hpp"
 #include "neighborhood/random_walk.hpp"
 #include "neighborhood/random_walk_prob.hpp"
+#include "neighborhood/tackle.hpp"
 
 namespace lnslab {
 namespace {
@@ -89,9 +90,9 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
         if (name == "random-walk-prob") heuristics_.push_back(std::make_unique<RandomWalkProbStrategy>(context));
         if (name == "intersection") heuristics_.push_back(std::make_unique<IntersectionStrategy>(instance));
         if (name == "random") heuristics_.push_back(std::make_unique<RandomAgentsStrategy>(instance));
-    }
-    for (const auto& heuristic : heuristics_) {
-        for (const int size : sizes_) names_.push_back(std::string(heuristic->last_choice()) + "/" + std::to_string(size));
+        if (name == "tackle") heuristics_.push_back(std::make_unique<TackleStrategy>(context));
+        heuristic_names_.emplace_back(name);
+        for (const int size : sizes_) names_.push_back(std::string(name) + "/" + std::to_string(size));
     }
     models_.resize(names_.size());
     choices_.assign(names_.size(), 0);
@@ -141,11 +142,12 @@ bool ContextualStrategy::select(const SearchView& view, int size, Rng& rng, std:
 }
 
 std::string_view ContextualStrategy::last_choice() const {
-    if (arm_ < 0) return heuristics_.front()->last_choice();
-    return heuristics_[static_cast<std::size_t>(arm_) / sizes_.size()]->last_choice();
+    // The option's name: TACKLE's own last_choice() names the walk it ends in.
+    return heuristic_names_[arm_ < 0 ? 0 : static_cast<std::size_t>(arm_) / sizes_.size()];
 }
 
 void ContextualStrategy::observe(const NeighborhoodOutcome& outcome) {
+    heuristics_[static_cast<std::size_t>(arm_) / sizes_.size()]->observe(outcome);  // TACKLE learns too
     // Work: single-agent search expansions plus the path steps removed and reinserted, which
     // together explain over 90% of an iteration's time on the benchmark maps and, unlike a
     // clock, are the same on every run.

@@ -13,6 +13,7 @@
 
 #include "lnslab/neighborhood/strategy_registry.hpp"
 #include "neighborhood/random_walk_prob.hpp"
+#include "neighborhood/top_delayed.hpp"
 
 namespace lnslab {
 
@@ -22,10 +23,11 @@ public:
     /// Context features: bias, remaining delay share, delayed-agent share.
     static constexpr int kFeatures = 3;
     /// Its options: contextual-heuristics, contextual-sizes, contextual-exploration,
-    /// contextual-memory, and those of its walks.
-    static constexpr std::string_view kHeuristicNames[] = {"random-walk", "random-walk-prob", "intersection", "random"};
+    /// contextual-memory, and those of its walks and of TACKLE's start agents.
+    static constexpr std::string_view kHeuristicNames[] = {"random-walk", "random-walk-prob", "intersection", "random",
+                                                            "tackle"};
     static constexpr OptionSpec kOptions[] = {
-        {"contextual-heuristics", OptionType::kChoiceList, "random-walk,random-walk-prob",
+        {"contextual-heuristics", OptionType::kChoiceList, "random-walk,random-walk-prob,tackle",
          "Contextual: the destroy heuristics paired with each size", 0.0, 0.0, false, false, kHeuristicNames},
         {"contextual-sizes", OptionType::kIntegerList, "4,8,16,32",
          "Contextual: the neighborhood sizes paired with each heuristic", 2.0, 1e6},
@@ -35,6 +37,7 @@ public:
          "Contextual: weight each pair's past evidence keeps at each of its pulls (1: never forget)", 0.0, 1.0},
         kWalkConflictsOption,
         RandomWalkProbStrategy::kOptions[1],
+        kTopKOption,
     };
 
     explicit ContextualStrategy(const StrategyContext& context);
@@ -82,6 +85,7 @@ private:
     void refresh_delay_features(const SearchView& view);
 
     std::vector<std::unique_ptr<NeighborhoodStrategy>> heuristics_;
+    std::vector<std::string> heuristic_names_;  // as in contextual-heuristics
     std::vector<int> sizes_;
     double exploration_;
     double memory_;
