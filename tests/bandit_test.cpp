@@ -290,7 +290,9 @@ TEST_F(BanditStrategyTest, ContextualPairsTackleWithItsSizes) {
         const bool tackle = bandit.last_choice() == "tackle";
         tackle_choices += tackle;
         if (!selected) continue;
-        if (tackle) EXPECT_LE(agents.size(), 5u);  // the pair's size, not select()'s 8
+        if (tackle) {
+            EXPECT_LE(agents.size(), 5u);  // the pair's size, not select()'s 8
+        }
         bandit.observe({i % 4 == 0 ? 1 : 0, static_cast<int>(agents.size()), 10});
     }
     EXPECT_GT(tackle_choices, 0);
