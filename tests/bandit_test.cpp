@@ -1,5 +1,6 @@
 // The bandit strategies: Bandit-LNS's statistics and draws, UCB1 by hand, Uni-Bandit's uniform
-// sizes, ADDRESS's and TACKLE's posteriors, the contextual bandit on a context-dependent stream.
+// sizes, ADDRESS's and TACKLE's posteriors, the contextual bandit on a context-dependent stream
+// and with TACKLE's pairs.
 
 #include <gtest/gtest.h>
 
@@ -270,7 +271,8 @@ TEST_F(BanditStrategyTest, ContextualFindsTheBestArmOfEachContext) {
 }
 
 TEST_F(BanditStrategyTest, ContextualPairsTackleWithItsSizes) {
-    // TACKLE's pairs are named after the option, not after the walk TACKLE ends in.
+    // TACKLE's pairs are named after the option, not after the walk TACKLE ends in, and TACKLE
+    // hears the outcomes of the iterations it chose.
     testing::ViewHolder holder(instance(), solution());
     OptionValues values;
     ASSERT_TRUE(values.set(ContextualStrategy::kOptions[0], "random-walk-prob,tackle").is_ok());
@@ -291,12 +293,18 @@ TEST_F(BanditStrategyTest, ContextualPairsTackleWithItsSizes) {
         tackle_choices += tackle;
         if (!selected) continue;
         if (tackle) {
-            EXPECT_LE(agents.size(), 5u);  // the pair's size, not select()'s 8
+            EXPECT_LE(agents.size(), 6u);  // the pair's size (a walk may end one over), not select()'s 8
         }
         bandit.observe({i % 4 == 0 ? 1 : 0, static_cast<int>(agents.size()), 10});
     }
     EXPECT_GT(tackle_choices, 0);
     EXPECT_EQ(bandit.arms().choices[2] + bandit.arms().choices[3], tackle_choices);
+    const auto& tackle = dynamic_cast<const TackleStrategy&>(bandit.heuristic(1));
+    double evidence = 0.0;  // beyond the Beta(1, 1) priors
+    for (int r = 0; r < 4; ++r) {
+        for (int s = 0; s < 4; ++s) evidence += tackle.alpha(r, s) + tackle.beta(r, s) - 2.0;
+    }
+    EXPECT_GT(evidence, 0.0);
 }
 
 }  // namespace

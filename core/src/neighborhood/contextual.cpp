@@ -86,11 +86,13 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
       memory_(context.options.real("contextual-memory")) {
     const Instance& instance = context.instance;
     for (const std::string_view name : context.options.names("contextual-heuristics")) {
+        const std::size_t built = heuristics_.size();
         if (name == "random-walk") heuristics_.push_back(std::make_unique<RandomWalkStrategy>(context));
         if (name == "random-walk-prob") heuristics_.push_back(std::make_unique<RandomWalkProbStrategy>(context));
         if (name == "intersection") heuristics_.push_back(std::make_unique<IntersectionStrategy>(instance));
         if (name == "random") heuristics_.push_back(std::make_unique<RandomAgentsStrategy>(instance));
         if (name == "tackle") heuristics_.push_back(std::make_unique<TackleStrategy>(context));
+        if (heuristics_.size() == built) continue;  // the option's parser admits no other name
         heuristic_names_.emplace_back(name);
         for (const int size : sizes_) names_.push_back(std::string(name) + "/" + std::to_string(size));
     }

@@ -46,6 +46,7 @@ public:
     /// lets its heuristic select; `size` is ignored. A selection that finds nothing counts as a
     /// gain of 0 at once.
     bool select(const SearchView& view, int size, Rng& rng, std::vector<int>& agents) override;
+    /// The chosen pair's heuristic as named in contextual-heuristics (e.g. "tackle").
     std::string_view last_choice() const override;
     void observe(const NeighborhoodOutcome& outcome) override;
     /// One arm per pair, named like "random-walk-prob/16".
@@ -57,6 +58,8 @@ public:
     /// The bandit's update of the arm chosen last: `gain` already normalised (about 1 for a
     /// typical improvement, 0 for none) and the iteration's `work` (0: leave the arm's average).
     void learn(double gain, double work = 0.0);
+    /// The heuristic of the pairs `index` * (number of sizes) onwards (for tests).
+    const NeighborhoodStrategy& heuristic(int index) const { return *heuristics_[static_cast<std::size_t>(index)]; }
     /// The context of the last choice (for tests).
     const std::array<double, kFeatures>& last_context() const { return context_; }
 

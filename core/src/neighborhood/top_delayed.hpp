@@ -10,7 +10,7 @@ namespace lnslab {
 
 /// The option both read: how many of the most delayed agents are candidates.
 inline constexpr OptionSpec kTopKOption{"top-k", OptionType::kInteger, "32",
-                                        "ADDRESS, TACKLE: start agents are chosen among the K most delayed", 1.0, 1e4};
+                                        "ADDRESS, TACKLE, Contextual's tackle pairs: start agents are chosen among the K most delayed", 1.0, 1e4};
 
 /// Fills `top` with the (at most) `k` agents of greatest delay, most delayed first, ties to the
 /// lower id. Agents without delay are left out: a walk from them cannot shorten their paths.
