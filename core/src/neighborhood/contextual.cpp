@@ -1,13 +1,9 @@
 #include "neighborhood/contextual.hpp"
 
+#include <cassert>
 #include <cmath>
 
 #include "base/distributions.hpp"
-#include "neighborhood/intersection.hpp"
-#include "neighborhood/random_agents.hpp"
-#include "neighborhood/random_walk.hpp"
-#include "neighborhood/random_walk_prob.hpp"
-#include "neighborhood/tackle.hpp"
 
 namespace lnslab {
 namespace {
@@ -84,17 +80,14 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
     : sizes_(context.options.integers("contextual-sizes")),
       exploration_(context.options.real("contextual-exploration")),
       memory_(context.options.real("contextual-memory")) {
-    const Instance& instance = context.instance;
     for (const std::string_view name : context.options.names("contextual-heuristics")) {
-        const std::size_t built = heuristics_.size();
-        if (name == "random-walk") heuristics_.push_back(std::make_unique<RandomWalkStrategy>(context));
-        if (name == "random-walk-prob") heuristics_.push_back(std::make_unique<RandomWalkProbStrategy>(context));
-        if (name == "intersection") heuristics_.push_back(std::make_unique<IntersectionStrategy>(instance));
-        if (name == "random") heuristics_.push_back(std::make_unique<RandomAgentsStrategy>(instance));
-        if (name == "tackle") heuristics_.push_back(std::make_unique<TackleStrategy>(context));
-        if (heuristics_.size() == built) continue;  // the option's parser admits no other name
-        heuristic_names_.emplace_back(name);
-        for (const int size : sizes_) names_.push_back(std::string(name) + "/" + std::to_string(size));
+        // Every choice of the option is a registry row, made from the options declared above.
+        const StrategyEntry& entry = *find_strategy(name);
+        Result<std::unique_ptr<NeighborhoodStrategy>> made = entry.make(context);
+        assert(made.is_ok());
+        heuristics_.push_back(std::move(made).value());
+        heuristic_names_.push_back(entry.name);
+        for (const int size : sizes_) names_.push_back(std::string(entry.name) + "/" + std::to_string(size));
     }
     models_.resize(names_.size());
     choices_.assign(names_.size(), 0);

@@ -88,7 +88,7 @@ private:
     void refresh_delay_features(const SearchView& view);
 
     std::vector<std::unique_ptr<NeighborhoodStrategy>> heuristics_;
-    std::vector<std::string> heuristic_names_;  // as in contextual-heuristics
+    std::vector<std::string_view> heuristic_names_;  // their registry names
     std::vector<int> sizes_;
     double exploration_;
     double memory_;
