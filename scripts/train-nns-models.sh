@@ -16,6 +16,10 @@
 #   scripts/train-nns-models.sh [map ...]     (default: empty-32-32 random-32-32-20)
 # A model already in maps/models/ is kept; FORCE=1 trains it again. STEPS (default 400) and
 # THREADS (LibTorch threads, default 1: two maps can train side by side) tune the trainings.
+# SETTING=ori trains the `--strategy ori-nns` models instead, <map>-ori-nns.json: Yan & Wu's
+# setting (`collect --ori`: their candidates, one PBS replan per label) at their agent counts (the
+# rows' last column), Yan & Wu's collection only (steps 1 and 2), with SCENES (20) x ITERATIONS
+# (25) states, since a PBS-labelled state costs 10-40x a PP-labelled one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 lnslab="${LNSLAB:-build/native/native/lnslab}"
@@ -27,13 +31,28 @@ mkdir -p "$out/logs" "$data"
 source scripts/benchmark-rows.sh
 wanted=("$@")
 [ ${#wanted[@]} -gt 0 ] || wanted=(empty-32-32 random-32-32-20)
+ori=0
+[ "${SETTING:-unified}" = ori ] && ori=1
 for row in "${benchmark_rows[@]}"; do
-  read -r map agents _ <<<"$row"
+  read -r map agents _ _ ori_agents <<<"$row"
   if [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
+  train=(--validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}")
+  if [ "$ori" = 1 ]; then
+    name="$map-ori-nns"
+    if [ -f "$out/$name.json" ] && [ "${FORCE:-0}" != 1 ]; then echo "$name: kept"; continue; fi
+    echo "$(date -u +%FT%TZ) collecting $map in Yan & Wu's setting along the best candidates"
+    "$lnslab" collect --map "$maps/$map.map" --agents "$ori_agents" --ori --scenes "${SCENES:-20}" \
+      --iterations "${ITERATIONS:-25}" --resume --out "$data/$map-ori.nns" </dev/null
+    echo "$(date -u +%FT%TZ) training $name on them"
+    /usr/bin/time -f "$name: %e s wall, %U s user, %S s system" "$lnslab" train nns --data "$data/$map-ori.nns" \
+      "${train[@]}" --out "$out/$name.json" >"$out/logs/$name.txt" 2>&1 </dev/null || true
+    rm -f "$out/$name.ckpt"
+    tail -n 2 "$out/logs/$name.txt"
+    continue
+  fi
   name="$map-nns"
   if [ -f "$out/$name.json" ] && [ "${FORCE:-0}" != 1 ]; then echo "$name: kept"; continue; fi
   collect=("$lnslab" collect --map "$maps/$map.map" --agents "$agents" --scenes 24 --iterations 40 --resume)
-  train=(--validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}")
   first="$out/$name-oracle"
   echo "$(date -u +%FT%TZ) collecting $map along the best candidates"
   "${collect[@]}" --out "$data/$map.nns" </dev/null
