@@ -7,7 +7,8 @@
 #     ost003d, M 25 elsewhere: what ori-nns proposes, without the network's choice), and
 #   - `--strategy ori-nns` with maps/models/<map>-ori-nns.json, where that model exists,
 # and prints a Markdown table of the means beside the paper's reproduced and reported figures.
-# Iterations, not time, bound every run, so the figures do not depend on the machine's load.
+# Iterations, not time, bound the LNS runs; only the initial solver's limit and the PBS replans'
+# CPU-time cap are times, so the figures depend little on the machine's load.
 #   scripts/nns-delay-elimination.sh [map ...]   (default: the paper's four maps)
 # Needs the MovingAI maps ($LNSLAB_MAPS, default ../shared/maps); runs in $OUT (default
 # build/nns-delay-elimination), keeping results already there.

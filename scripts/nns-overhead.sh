@@ -61,11 +61,14 @@ for row in "${rows[@]}"; do
   unified_agents=$(medium_agents "$map")
   for strategy in nns ori-nns; do
     if [ "$strategy" = nns ]; then file=$(model "$map" nns "$unified_agents"); else file=$(model "$map" ori-nns "$ori_agents" --ori); fi
+    [ -f "$file" ] || { echo "$map $strategy: no network (making the timing network failed)" >&2; exit 1; }
     for s in $(seq 1 "$scenarios"); do
       json="$out/runs/$map-$highest-$strategy-$s.json"
       [ -s "$json" ] && continue  # already measured (delete $OUT/runs to measure again)
+      # A failed run keeps its JSON (which says why) and leaves the table; a killed one leaves nothing.
       "$lnslab" solve --map "$maps/$map.map" --scen "$maps/$map-random-$s.scen" --agents "$highest" --seed 0 \
-        --init lns2 --strategy "$strategy" --model "$file" --time-limit "$seconds" --out "$json" >/dev/null 2>&1 || true
+        --init lns2 --strategy "$strategy" --model "$file" --time-limit "$seconds" --out "$json.tmp" >/dev/null || true
+      [ -s "$json.tmp" ] && mv "$json.tmp" "$json"
       echo "$json: $file" >>"$out/runs/models.txt"
     done
   done
@@ -91,7 +94,7 @@ for strategy in ("nns", "ori-nns"):
         pattern = re.compile(rf"{re.escape(map)}-\d+-{re.escape(strategy)}-\d+\.json")
         files = sorted(f for f in glob.glob(f"{out}/runs/{map}-*.json") if pattern.fullmatch(os.path.basename(f)))
         runs = [(f, json.load(open(f))) for f in files]
-        runs = [(f, r) for f, r in runs if r.get("overhead")]
+        runs = [(f, r) for f, r in runs if r.get("core_time_s", 0) > 0]
         if not runs: continue
         share = lambda key: 100 * sum(r["overhead"][key] / r["core_time_s"] for _, r in runs) / len(runs)
         speed = sum(r["iterations_per_second"] for _, r in runs) / len(runs)

@@ -46,7 +46,7 @@ for row in "${benchmark_rows[@]}"; do
     echo "$(date -u +%FT%TZ) training $name on them"
     /usr/bin/time -f "$name: %e s wall, %U s user, %S s system" "$lnslab" train nns --data "$data/$map-ori.nns" \
       "${train[@]}" --out "$out/$name.json" >"$out/logs/$name.txt" 2>&1 </dev/null || true
-    rm -f "$out/$name.ckpt"
+    [ -f "$out/$name.json" ] && rm -f "$out/$name.ckpt"  # an interrupted training keeps its resume point
     tail -n 2 "$out/logs/$name.txt"
     continue
   fi
