@@ -19,25 +19,8 @@ seconds="${SECONDS_PER_RUN:-20}"
 scenarios="${SCENARIOS:-1}"
 mkdir -p "$out/runs" "$out/timing-models"
 
-# map, highest agents (the paper's evaluation counts), Yan & Wu's agents (for the timing network)
-rows=(
-  "empty-32-32 500 300"
-  "random-32-32-20 350 150"
-  "warehouse-10-20-10-2-1 350 100"
-  "ost003d 600 100"
-  "den520d 900 200"
-  "Paris_1_256 750 250"
-)
 wanted=("$@")
-source scripts/benchmark-rows.sh
-# medium_agents <map>: the agent count its `nns` networks are trained at
-medium_agents() {
-  local row m a
-  for row in "${benchmark_rows[@]}"; do
-    read -r m a _ <<<"$row"
-    if [ "$m" = "$1" ]; then echo "$a"; fi
-  done
-}
+source scripts/benchmark-rows.sh  # per map: the agents each network is trained at, and the highest count
 
 # model <map> <strategy> <agents of its collection> [collect flags...]: the shipped model, else a
 # timing network (collected and trained once).
@@ -55,10 +38,9 @@ model() {
   echo "$timing"
 }
 
-for row in "${rows[@]}"; do
-  read -r map highest ori_agents <<<"$row"
+for row in "${benchmark_rows[@]}"; do
+  read -r map unified_agents _ _ ori_agents highest <<<"$row"
   if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
-  unified_agents=$(medium_agents "$map")
   for strategy in nns ori-nns; do
     if [ "$strategy" = nns ]; then file=$(model "$map" nns "$unified_agents"); else file=$(model "$map" ori-nns "$ori_agents" --ori); fi
     [ -f "$file" ] || { echo "$map $strategy: no network (making the timing network failed)" >&2; exit 1; }

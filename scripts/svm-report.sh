@@ -30,15 +30,7 @@ parts=("$@")
 [ ${#parts[@]} -gt 0 ] || parts=(ranks overhead iterations)
 mkdir -p "$out/runs"
 
-# map, medium agents, highest agents (the paper's evaluation counts)
-rows=(
-  "empty-32-32 400 500"
-  "random-32-32-20 250 350"
-  "warehouse-10-20-10-2-1 250 350"
-  "ost003d 400 600"
-  "den520d 700 900"
-  "Paris_1_256 550 750"
-)
+source scripts/benchmark-rows.sh  # per map: medium agents and the highest count (the paper's evaluation counts)
 selected() { [ -z "${MAPS:-}" ] || [[ " $MAPS " =~ " $1 " ]]; }
 
 # solve <json> <map> <scenario> <agents> <flags...>: one run, its --out JSON kept (also when the
@@ -64,6 +56,7 @@ lines = ["| map | strategy | agents | candidates from | validation rank | of | b
 for name in sorted(os.listdir(folder)):
     if not name.endswith(".json"): continue
     m = json.load(open(os.path.join(folder, name)))
+    if m.get("format") != "lnslab-svm-model": continue  # the Neural-LNS sidecars beside them
     t = m["training"]
     strategy = "ori-svm" if m["setting"] == "ori" else "svm"
     source = "/".join(t["base_strategies"]) + (f" {t['min_size']}-{t['max_size']}" if t["min_size"] != t["max_size"] else f" {t['min_size']}")
@@ -76,8 +69,8 @@ print("\n".join(lines))
 EOF
       ;;
     overhead)
-      for row in "${rows[@]}"; do
-        read -r map medium highest <<<"$row"
+      for row in "${benchmark_rows[@]}"; do
+        read -r map medium _ _ _ highest <<<"$row"
         selected "$map" || continue
         for s in $(seq 1 "$scenarios"); do
           solve "$out/runs/overhead-$map-$highest-$s.json" "$map" "$s" "$highest" --strategy svm --time-limit "$seconds"
@@ -103,8 +96,8 @@ print("\n".join(lines))
 EOF
       ;;
     iterations)
-      for row in "${rows[@]}"; do
-        read -r map medium highest <<<"$row"
+      for row in "${benchmark_rows[@]}"; do
+        read -r map medium _ _ _ highest <<<"$row"
         selected "$map" || continue
         base=$(/usr/bin/python3 -c 'import json,sys; t=json.load(open(sys.argv[1]))["training"]; print(t["base_strategies"][0], t["min_size"])' \
           "maps/models/$map-svm.json")

@@ -34,7 +34,7 @@ wanted=("$@")
 ori=0
 [ "${SETTING:-unified}" = ori ] && ori=1
 for row in "${benchmark_rows[@]}"; do
-  read -r map agents _ _ ori_agents <<<"$row"
+  read -r map agents _ _ ori_agents _ <<<"$row"
   if [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
   train=(--validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}")
   if [ "$ori" = 1 ]; then
@@ -66,6 +66,6 @@ for row in "${benchmark_rows[@]}"; do
   echo "$(date -u +%FT%TZ) training $name on both"
   /usr/bin/time -f "$name: %e s wall, %U s user, %S s system" "$lnslab" train nns --data "$data/$map.nns" \
     --data "$data/$map-along-model.nns" "${train[@]}" --out "$out/$name.json" >"$out/logs/$name.txt" 2>&1 </dev/null || true
-  rm -f "$out/$name.ckpt"  # the resumable checkpoint is not shipped
+  [ -f "$out/$name.json" ] && rm -f "$out/$name.ckpt"  # not shipped; an interrupted training keeps it to resume
   tail -n 2 "$out/logs/$name.txt"
 done

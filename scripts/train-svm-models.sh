@@ -18,7 +18,7 @@ source scripts/benchmark-rows.sh
 wanted=("$@")
 for setting in unified ori; do
   for row in "${benchmark_rows[@]}"; do
-    read -r map agents base size ori_agents <<<"$row"
+    read -r map agents base size ori_agents _ <<<"$row"
     if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
     if [ "$setting" = unified ]; then
       name="$map-svm"
