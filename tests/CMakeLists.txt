@@ -47,6 +47,7 @@ add_executable(lnslab_tests
   cpu_clock_test.cpp
   scenario_format_test.cpp
   session_test.cpp
+  sipp_open_list_test.cpp
   sipp_test.cpp
   soft_sipp_test.cpp
   space_time_astar.cpp

@@ -33,13 +33,13 @@ Sipp::Sipp(const Instance& instance)
         node.parent = parent;
         stats_.reopened += node.closed ? 1 : 0;
         node.closed = false;
-        push_open({f, h, arrival, n}, f);
+        open_.push(f, h, arrival, n);
         return;
     }
     const auto id = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back({vertex, span.last, span.agent_after, arrival, parent, states.first, false});
     states.first = id;
-    push_open({f, h, arrival, id}, f);
+    open_.push(f, h, arrival, id);
 }
 
 // True when a state of this search at `v` lies in the free span containing `t` (arrival <= t <=
@@ -55,27 +55,6 @@ inline bool Sipp::holds_through(int v, int t, int latest) const {
         if (node.arrival <= t && t <= node.span_last) return node.span_last >= latest;
     }
     return false;
-}
-
-inline void Sipp::push_open(const OpenEntry& entry, int f) {
-    if (f <= open_f_) {  // never below (f never decreases); were it, the heap would still order it
-        open_.push(entry);
-        return;
-    }
-    const auto bucket = static_cast<std::size_t>(f - root_f_);
-    if (bucket >= later_.size()) later_.resize(bucket + 1);
-    later_[bucket].push_back(entry);
-    ++waiting_;
-}
-
-inline Sipp::OpenEntry Sipp::pop_open() {
-    while (open_.empty()) {
-        std::vector<OpenEntry>& next = later_[static_cast<std::size_t>(++open_f_ - root_f_)];
-        for (const OpenEntry& entry : next) open_.push(entry);
-        waiting_ -= next.size();
-        next.clear();
-    }
-    return open_.pop();
 }
 
 bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& path) {
@@ -96,21 +75,17 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         stamp_ = 1;
     }
     nodes_.clear();
-    open_.clear();
-    for (std::size_t i = 0; waiting_ > 0 && i < later_.size(); ++i) {  // a search that stopped early
-        waiting_ -= later_[i].size();
-        later_[i].clear();
-    }
     const int root_f = std::max(h[start], earliest_finish);
     if (root_f > cost_upper_bound) return false;
-    root_f_ = root_f;
-    open_f_ = root_f;
+    open_.reset(root_f);
     generate(span, start, 0, -1, root_f, h[start]);
 
-    while (!open_empty()) {
-        const OpenEntry entry = pop_open();
-        Node& node = nodes_[static_cast<std::size_t>(entry.node())];
-        if (node.closed || node.arrival != entry.arrival()) continue;  // stale entry
+    while (!open_.empty()) {
+        int popped_arrival;
+        int popped;
+        open_.pop(popped_arrival, popped);
+        Node& node = nodes_[static_cast<std::size_t>(popped)];
+        if (node.closed || node.arrival != popped_arrival) continue;  // stale entry
         node.closed = true;
         if ((++stats_.expansions & 4095) == 0 && deadline_ != nullptr && deadline_->expired()) {
             timed_out_ = true;
@@ -121,7 +96,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         const int latest = latest_departure_arrival(node.span_last);
         const int ender = node.span_ender;
         if (u == goal && node.span_last == kForever) {
-            build_path(entry.node(), path);
+            build_path(popped, path);
             return true;
         }
         const std::span<const std::int32_t> next = instance_.grid().neighbors(u);
@@ -139,7 +114,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
                 if (at <= span.last && at <= latest) {
                     const int f = std::max(at + hv, earliest_finish);
                     if (f > cost_upper_bound) break;  // later spans of v arrive later still
-                    generate(span, v, at, entry.node(), f, hv);
+                    generate(span, v, at, popped, f, hv);
                 }
                 if (span.last >= latest || !table.following_free_span(v, span)) break;
             }

@@ -9,9 +9,9 @@
 
 #include "lnslab/base/clock.hpp"
 #include "lnslab/search/instance.hpp"
-#include "lnslab/search/min_heap.hpp"
 #include "lnslab/search/path.hpp"
 #include "lnslab/search/path_table.hpp"
+#include "lnslab/search/sipp_open_list.hpp"
 
 namespace lnslab {
 
@@ -64,46 +64,19 @@ private:
         std::int32_t next_at_vertex;  // chain of states sharing a vertex
         bool closed;
     };
-    // An open-list entry. Its order, least first: f; among equal f the state nearer the goal
-    // (where f = t + h this is the later arrival, the usual depth-first tie break), then the
-    // earlier arrival (which matters only where f is the goal's earliest finish: it makes a span's
-    // first expansion use its earliest arrival, so reopening stays rare), then the older node.
-    // All four are non-negative 31-bit values, packed so two integer compares decide.
-    struct OpenEntry {
-        std::uint64_t f_h;           // f << 32 | h
-        std::uint64_t arrival_node;  // arrival << 32 | node
-
-        OpenEntry(int f, int h, int arrival, int node)
-            : f_h(static_cast<std::uint64_t>(f) << 32 | static_cast<std::uint32_t>(h)),
-              arrival_node(static_cast<std::uint64_t>(arrival) << 32 | static_cast<std::uint32_t>(node)) {}
-        int arrival() const { return static_cast<int>(arrival_node >> 32); }
-        int node() const { return static_cast<int>(arrival_node & 0xFFFFFFFFu); }
-    };
-    struct OpenOrder {
-        bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-            return a.f_h != b.f_h ? a.f_h < b.f_h : a.arrival_node < b.arrival_node;
-        }
-    };
-
     bool holds_through(int v, int t, int latest) const;
     void generate(const FreeSpan& span, int vertex, int arrival, int parent, int f, int h);
     void build_path(int goal_node, Path& path) const;
 
     const Instance& instance_;
     std::vector<Node> nodes_;
-    // The open list. f never decreases along a search (a successor arrives at least a step later
-    // and the distance heuristic drops by at most one), so entries of a later f wait unordered in
-    // per-f buckets and only the entries of the f being expanded form a heap: the same order as
-    // one heap over everything, with smaller heaps.
-    void push_open(const OpenEntry& entry, int f);
-    bool open_empty() const { return open_.empty() && waiting_ == 0; }
-    OpenEntry pop_open();
-
-    MinHeap<OpenEntry, OpenOrder> open_;           // the entries with f == open_f_
-    std::vector<std::vector<OpenEntry>> later_;  // later_[f - root_f_]: entries waiting for f
-    std::size_t waiting_ = 0;                      // entries in later_
-    int root_f_ = 0;
-    int open_f_ = 0;
+    // The open list, in the order (f, h, arrival, node), least first: f; among equal f the state
+    // nearer the goal (where f = t + h this is the later arrival, the usual depth-first tie
+    // break), then the earlier arrival (which matters only where f is the goal's earliest finish:
+    // it makes a span's first expansion use its earliest arrival, so reopening stays rare), then
+    // the older node. f never decreases along a search (a successor arrives at least a step later
+    // and the distance heuristic drops by at most one), which the list relies on.
+    SippOpenList open_;
     // Per vertex, the first state of this search at it; `stamp` tells whether `first` is from
     // this search. One array, so a successor costs one cache miss here, not two.
     struct VertexStates {
