@@ -46,17 +46,25 @@ TEST(SippOpenList, ResetDropsWhatAStoppedSearchLeft) {
     open.reset(5);
     open.push(5, 3, 2, 0);
     open.push(5, 1, 4, 1);
-    open.push(9, 0, 9, 2);  // waits for f 9
+    open.push(5, 70, 1, 3);  // in the bitmap's second word
+    open.push(9, 0, 9, 2);   // waits for f 9
     int arrival = -1;
     int node = -1;
     open.pop(arrival, node);
     EXPECT_EQ(node, 1);
     open.reset(7);
     EXPECT_TRUE(open.empty());
-    open.push(7, 2, 5, 0);
+    // Leftovers of the same h and f would pop first (their keys are smaller): they must be gone.
+    open.push(7, 3, 5, 4);
+    open.push(7, 70, 6, 5);
+    open.push(9, 0, 9, 6);
     open.pop(arrival, node);
     EXPECT_EQ(arrival, 5);
-    EXPECT_EQ(node, 0);
+    EXPECT_EQ(node, 4);
+    open.pop(arrival, node);
+    EXPECT_EQ(node, 5);
+    open.pop(arrival, node);
+    EXPECT_EQ(node, 6);
     EXPECT_TRUE(open.empty());
 }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -41,9 +42,10 @@ public:
     /// True when no entry is stored.
     bool empty() const { return current_ == 0 && waiting_ == 0; }
 
-    /// Adds an entry; `f` must be at least the f of the entries being popped (an entry below
-    /// it would be popped as if it had that f).
+    /// Adds an entry; `f` must be at least the f of the entries being popped, and `h` a
+    /// distance (buckets are indexed by it: never kUnreachable, which Instance rules out).
     void push(int f, int h, int arrival, int node) {
+        assert(f >= f_ && h >= 0);
         const std::uint64_t key = static_cast<std::uint64_t>(arrival) << 32 | static_cast<std::uint32_t>(node);
         if (f > f_) {
             const auto bucket = static_cast<std::size_t>(f - root_f_);
@@ -97,7 +99,8 @@ private:
         }
         std::vector<std::uint64_t>& bucket = by_h_[index];
         bucket.push_back(key);
-        // Keys of one bucket are unique, so std::push_heap orders them the same on every library.
+        // Plain integer keys, unique within a search: std::push_heap and std::pop_heap pop them in
+        // the same sequence on every library.
         if (bucket.size() > 1) std::push_heap(bucket.begin(), bucket.end(), std::greater<>());
         used_[index / 64] |= std::uint64_t{1} << (index % 64);
         low_word_ = std::min(low_word_, index / 64);
