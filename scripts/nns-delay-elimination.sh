@@ -20,13 +20,22 @@ out="${OUT:-build/nns-delay-elimination}"
 init="${INIT:-lns2}"
 mkdir -p "$out"
 
-# map agents base-strategy size paper-initial(reproduced/reported) paper-elimination(reproduced/reported)
+# map base-strategy size paper-initial(reproduced/reported) paper-elimination(reproduced/reported);
+# the agents are Yan & Wu's, the ori column of scripts/benchmark-rows.sh
 rows=(
-  "empty-32-32 300 random 50 3140.7/3200 2202/1850"
-  "warehouse-10-20-10-2-1 100 random-walk 25 5731.8/5500 4908/4700"
-  "ost003d 100 random-walk 10 8690.4/8600 4585.1/5000"
-  "den520d 200 random-walk 25 20510.2/20500 12721.3/14500"
+  "empty-32-32 random 50 3140.7/3200 2202/1850"
+  "warehouse-10-20-10-2-1 random-walk 25 5731.8/5500 4908/4700"
+  "ost003d random-walk 10 8690.4/8600 4585.1/5000"
+  "den520d random-walk 25 20510.2/20500 12721.3/14500"
 )
+source scripts/benchmark-rows.sh
+ori_agents() {
+  local row
+  for row in "${benchmark_rows[@]}"; do
+    read -r name _ _ _ ori _ <<<"$row"
+    [ "$name" = "$1" ] && { echo "$ori"; return; }
+  done
+}
 wanted=("$@")
 run=(--max-iterations 100 --time-limit none --replan pbs --seed 0)
 field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
@@ -41,7 +50,8 @@ eliminated() {
 echo "| map/agents | initial delay ($init) | eliminated: candidate strategy alone | eliminated: ori-nns | paper: initial (reproduced/reported) | paper: eliminated (reproduced/reported) |"
 echo "|---|---:|---:|---:|---:|---:|"
 for row in "${rows[@]}"; do
-  read -r map agents base size paper_initial paper_eliminated <<<"$row"
+  read -r map base size paper_initial paper_eliminated <<<"$row"
+  agents=$(ori_agents "$map")
   if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
   model="maps/models/$map-ori-nns.json"
   initial=() base_gain=() nns_gain=()

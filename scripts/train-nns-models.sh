@@ -33,21 +33,31 @@ wanted=("$@")
 [ ${#wanted[@]} -gt 0 ] || wanted=(empty-32-32 random-32-32-20)
 ori=0
 [ "${SETTING:-unified}" = ori ] && ori=1
+train_flags=(--validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}")
+# train <model path without .json> --data F...: one `lnslab train nns` with the settings above,
+# its console output and times in logs/<model>.txt. The resumable checkpoint is dropped once the
+# model is written (it is not shipped) and kept when the training stops early; fails then.
+train() {
+  local model="$1" log
+  shift
+  log="$out/logs/$(basename "$model").txt"
+  echo "$(date -u +%FT%TZ) training $(basename "$model")"
+  /usr/bin/time -f "$(basename "$model"): %e s wall, %U s user, %S s system" "$lnslab" train nns "$@" \
+    "${train_flags[@]}" --out "$model.json" >"$log" 2>&1 </dev/null || true
+  tail -n 2 "$log"
+  [ -f "$model.json" ] || { echo "$(basename "$model"): not finished; the same command resumes it" >&2; return 1; }
+  rm -f "$model.ckpt"
+}
 for row in "${benchmark_rows[@]}"; do
   read -r map agents _ _ ori_agents _ <<<"$row"
   if [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
-  train=(--validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}")
   if [ "$ori" = 1 ]; then
     name="$map-ori-nns"
     if [ -f "$out/$name.json" ] && [ "${FORCE:-0}" != 1 ]; then echo "$name: kept"; continue; fi
     echo "$(date -u +%FT%TZ) collecting $map in Yan & Wu's setting along the best candidates"
     "$lnslab" collect --map "$maps/$map.map" --agents "$ori_agents" --ori --scenes "${SCENES:-20}" \
       --iterations "${ITERATIONS:-25}" --resume --out "$data/$map-ori.nns" </dev/null
-    echo "$(date -u +%FT%TZ) training $name on them"
-    /usr/bin/time -f "$name: %e s wall, %U s user, %S s system" "$lnslab" train nns --data "$data/$map-ori.nns" \
-      "${train[@]}" --out "$out/$name.json" >"$out/logs/$name.txt" 2>&1 </dev/null || true
-    [ -f "$out/$name.json" ] && rm -f "$out/$name.ckpt"  # an interrupted training keeps its resume point
-    tail -n 2 "$out/logs/$name.txt"
+    train "$out/$name" --data "$data/$map-ori.nns"
     continue
   fi
   name="$map-nns"
@@ -56,16 +66,8 @@ for row in "${benchmark_rows[@]}"; do
   first="$out/$name-oracle"
   echo "$(date -u +%FT%TZ) collecting $map along the best candidates"
   "${collect[@]}" --out "$data/$map.nns" </dev/null
-  if [ ! -f "$first.json" ]; then
-    echo "$(date -u +%FT%TZ) training $name on them"
-    "$lnslab" train nns --data "$data/$map.nns" "${train[@]}" --out "$first.json" >"$out/logs/$name-oracle.txt" 2>&1 </dev/null
-    tail -n 2 "$out/logs/$name-oracle.txt"
-  fi
+  [ -f "$first.json" ] || train "$first" --data "$data/$map.nns"
   echo "$(date -u +%FT%TZ) collecting $map along the picks of $first.json"
   "${collect[@]}" --first-seed 2000 --model "$first.json" --advance model --out "$data/$map-along-model.nns" </dev/null
-  echo "$(date -u +%FT%TZ) training $name on both"
-  /usr/bin/time -f "$name: %e s wall, %U s user, %S s system" "$lnslab" train nns --data "$data/$map.nns" \
-    --data "$data/$map-along-model.nns" "${train[@]}" --out "$out/$name.json" >"$out/logs/$name.txt" 2>&1 </dev/null || true
-  [ -f "$out/$name.json" ] && rm -f "$out/$name.ckpt"  # not shipped; an interrupted training keeps it to resume
-  tail -n 2 "$out/logs/$name.txt"
+  train "$out/$name" --data "$data/$map.nns" --data "$data/$map-along-model.nns"
 done

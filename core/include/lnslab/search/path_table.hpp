@@ -163,7 +163,7 @@ inline const PathTable::Visit* PathTable::first_visit_from(const Slot& s, int t)
     static_assert(kSampleTimes == 12, "the search below takes steps of 8, 4, 2 and 1");
     const std::int32_t* samples = s.sample_times;
     int below = samples[7] < t ? 8 : 0;
-    below += below + 3 < kSampleTimes && samples[below + 3] < t ? 4 : 0;
+    below += samples[below + 3] < t ? 4 : 0;  // below + 3 is 3 or 11: always a sample
     below += below + 1 < kSampleTimes && samples[below + 1] < t ? 2 : 0;
     below += below < kSampleTimes && samples[below] < t ? 1 : 0;
     if (below == 0) return it;
