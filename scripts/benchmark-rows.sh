@@ -1,5 +1,6 @@
 # The six benchmark maps as the learned models are trained and measured on them, sourced by
-# the training scripts, scripts/svm-report.sh and scripts/nns-overhead.sh. Per map:
+# the training scripts, scripts/svm-report.sh, scripts/nns-overhead.sh and
+# scripts/nns-delay-elimination.sh. Per map:
 # unified agents (the medium count), the base strategy and size of the unified setting (the best
 # rule-based ones in lnslab's 60 s runs), Huang et al.'s agents for ori-svm (also Yan & Wu's, for
 # ori-nns), and the paper's highest agent count.

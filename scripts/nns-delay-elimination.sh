@@ -51,8 +51,8 @@ echo "| map/agents | initial delay ($init) | eliminated: candidate strategy alon
 echo "|---|---:|---:|---:|---:|---:|"
 for row in "${rows[@]}"; do
   read -r map base size paper_initial paper_eliminated <<<"$row"
-  agents=$(ori_agents "$map")
   if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " =~ " $map " ]]; then continue; fi
+  agents=$(ori_agents "$map")
   model="maps/models/$map-ori-nns.json"
   initial=() base_gain=() nns_gain=()
   for scenario in 1 2 3 4 5; do

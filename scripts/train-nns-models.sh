@@ -36,16 +36,17 @@ ori=0
 train_flags=(--validation-scenes 4 --steps "${STEPS:-400}" --validate-every 50 --threads "${THREADS:-1}")
 # train <model path without .json> --data F...: one `lnslab train nns` with the settings above,
 # its console output and times in logs/<model>.txt. The resumable checkpoint is dropped once the
-# model is written (it is not shipped) and kept when the training stops early; fails then.
+# training has finished (it is not shipped) and kept when it stops early or fails; fails then (by
+# the exit status: with FORCE=1 an older model file is there either way).
 train() {
-  local model="$1" log
+  local model="$1" log status=0
   shift
   log="$out/logs/$(basename "$model").txt"
   echo "$(date -u +%FT%TZ) training $(basename "$model")"
   /usr/bin/time -f "$(basename "$model"): %e s wall, %U s user, %S s system" "$lnslab" train nns "$@" \
-    "${train_flags[@]}" --out "$model.json" >"$log" 2>&1 </dev/null || true
+    "${train_flags[@]}" --out "$model.json" >"$log" 2>&1 </dev/null || status=$?
   tail -n 2 "$log"
-  [ -f "$model.json" ] || { echo "$(basename "$model"): not finished; the same command resumes it" >&2; return 1; }
+  [ "$status" = 0 ] || { echo "$(basename "$model"): not finished (exit $status); the same command resumes it" >&2; return 1; }
   rm -f "$model.ckpt"
 }
 for row in "${benchmark_rows[@]}"; do
