@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     CLI::App& train_cmd = add_train_command(app, train_svm);
     TrainNnsOptions train_nns;
     train_nns.command = train_svm.command;
+    solve.command = train_svm.command;
     CLI::App& train_nns_cmd = add_train_nns_command(train_cmd, train_nns);
     CollectOptions collect;
     CLI::App& collect_cmd = add_collect_command(app, collect);

@@ -1,6 +1,7 @@
 #include "solve_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +36,14 @@ std::string progress_text(const Lns& lns) {
     std::snprintf(line, sizeof line, "lns %8.2f s core  %9lld iterations  delay %lld", lns.core_time(),
                   static_cast<long long>(lns.iterations()), static_cast<long long>(lns.delay()));
     return line;
+}
+
+// What the strategy learned, with the map's name and the command that made it.
+Status write_learned(const SolveOptions& o, const Lns& lns) {
+    nlohmann::ordered_json learned = nlohmann::ordered_json::parse(lns.learned_state());
+    learned["map"] = std::filesystem::path(o.map_path).stem().string();
+    learned["command"] = o.command;
+    return write_text_file(o.learned_path, learned.dump(2) + "\n");
 }
 
 Status write_result(const SolveOptions& o, const SolveReport& report) {
@@ -98,6 +107,9 @@ CLI::App& add_solve_command(CLI::App& app, SolveOptions& o) {
     cmd.add_option("--out", o.out_path, "Write the result as JSON to this file")->group("Output");
     cmd.add_option("--paths", o.paths_path, "Write the final paths ('Agent i: (x,y)->...') to this file")->group("Output");
     cmd.add_option("--log", o.log_path, "Write one CSV row per LNS iteration to this file")->group("Output");
+    cmd.add_option("--save-learned", o.learned_path,
+                   "Write what the strategy learned (contextual: its prior, for a later run's --model) to this file")
+        ->group("Output");
     cmd.add_flag("--validate,!--no-validate", o.validate, "Check the solution with the independent validator (default on)")
         ->group("Output");
     cmd.footer(registry_help());
@@ -221,6 +233,9 @@ int run_solve(const SolveOptions& o) {
     }
     report.initial_sum_of_costs = sum_of_costs(*session.initial_solution());
     const Lns& lns = *session.search();
+    if (!o.learned_path.empty() && lns.learned_state().empty()) {
+        return fail_usage("--save-learned: --strategy " + lns.options().strategy + " keeps nothing it learns (contextual does)");
+    }
     current_activity() = "searching (LNS)";
     ProgressLine progress;
     while (!lns.finished()) {
@@ -246,6 +261,9 @@ int run_solve(const SolveOptions& o) {
         if (Status s = write_text_file(o.paths_path, write_paths(instance.grid(), solution)); !s.is_ok()) {
             return fail_input(s.message());
         }
+    }
+    if (!o.learned_path.empty()) {
+        if (Status s = write_learned(o, lns); !s.is_ok()) return fail_input(s.message());
     }
     if (!violation.ok()) return kExitInvalidSolution;
     if (const Status& failure = lns.strategy_failure(); !failure.is_ok()) {

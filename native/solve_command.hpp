@@ -24,6 +24,8 @@ struct SolveOptions {
     std::string out_path;
     std::string paths_path;
     std::string log_path;
+    std::string learned_path;  ///< where to write what the strategy learned (empty: nowhere)
+    std::string command;       ///< the command line, recorded in that file
     bool validate = true;
     /// Text given for each setting, index-aligned with session_parameters().
     std::vector<std::string> settings;

@@ -1,6 +1,6 @@
 // The bandit strategies: Bandit-LNS's statistics and draws, UCB1 by hand, Uni-Bandit's uniform
 // sizes, ADDRESS's and TACKLE's posteriors, the contextual bandit on a context-dependent stream
-// and with TACKLE's pairs.
+// and with TACKLE's pairs, its prior carried from one run to the next.
 
 #include <gtest/gtest.h>
 
@@ -15,6 +15,7 @@
 #include "neighborhood/bandit.hpp"
 #include "neighborhood/bandit_arms.hpp"
 #include "neighborhood/contextual.hpp"
+#include "neighborhood/contextual_prior.hpp"
 #include "neighborhood/tackle.hpp"
 #include "neighborhood/uni_bandit.hpp"
 
@@ -305,6 +306,74 @@ TEST_F(BanditStrategyTest, ContextualPairsTackleWithItsSizes) {
         for (int s = 0; s < 4; ++s) evidence += tackle.alpha(r, s) + tackle.beta(r, s) - 2.0;
     }
     EXPECT_GT(evidence, 0.0);
+}
+
+TEST_F(BanditStrategyTest, ContextualPriorCarriesEvidenceToALaterRun) {
+    // A first run learns the stream of the test above without forgetting; a second run started
+    // from its learned state chooses the best arm of each context from its first iteration on,
+    // greedily, where one without a prior starts at arm 0.
+    testing::ViewHolder holder(instance(), solution());
+    OptionValues first_values;
+    ASSERT_TRUE(first_values.set(ContextualStrategy::kOptions[3], "1").is_ok());  // contextual-memory
+    const OptionReader first_reader(ContextualStrategy::kOptions, first_values);
+    ContextualStrategy first(StrategyContext{instance(), first_reader});
+    std::vector<int> high(holder.delays.size(), 10);
+    std::vector<int> low(holder.delays.size(), 0);
+    for (std::size_t i = 0; i < low.size(); i += 10) low[i] = 10;
+    const SearchView high_view{instance(), solution(), holder.table, high, 1u};
+    const SearchView low_view{instance(), solution(), holder.table, low, 2u};
+    Rng rng(8);
+    for (int round = 0; round < 2000; ++round) {
+        // Each run starts from the high delay (its initial delay, which the context is relative to).
+        const bool is_high = round == 0 || rng.chance(0.5);
+        const int arm = first.choose_arm(is_high ? high_view : low_view, rng);
+        first.learn(arm == (is_high ? 1 : 6) ? 1.0 : 0.0);
+    }
+    const std::string learned = first.learned_state();
+    Result<ContextualPrior> saved = parse_contextual_prior(learned);
+    ASSERT_TRUE(saved.is_ok()) << saved.message();
+    ASSERT_EQ(saved.value().arms.size(), first.arms().names.size());
+    EXPECT_EQ(saved.value().arms[1].name, "random-walk/8");
+    EXPECT_GT(saved.value().arms[1].pulls, 100.0);
+
+    const auto make = [&](const std::string& model, const char* weight) {
+        OptionValues values;
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[2], "0").is_ok());  // greedy
+        EXPECT_TRUE(values.set(kModelOptionSpec, model).is_ok());
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[5], weight).is_ok());  // contextual-prior-weight
+        return make_strategy("contextual", instance(), values);
+    };
+    Result<std::unique_ptr<NeighborhoodStrategy>> second = make(learned, "1e15");
+    ASSERT_TRUE(second.is_ok()) << second.message();
+    auto& bandit = dynamic_cast<ContextualStrategy&>(*second.value());
+    // With an unlimited weight it keeps the evidence as it was.
+    Result<ContextualPrior> kept = parse_contextual_prior(bandit.learned_state());
+    ASSERT_TRUE(kept.is_ok());
+    for (std::size_t arm = 0; arm < kept.value().arms.size(); ++arm) {
+        EXPECT_EQ(kept.value().arms[arm].pulls, saved.value().arms[arm].pulls);
+        for (std::size_t i = 0; i < saved.value().arms[arm].evidence.size(); ++i) {
+            EXPECT_NEAR(kept.value().arms[arm].evidence[i], saved.value().arms[arm].evidence[i], 1e-9);
+        }
+    }
+    EXPECT_EQ(bandit.choose_arm(high_view, rng), 1);
+    EXPECT_EQ(bandit.choose_arm(low_view, rng), 6);
+    // A weight of 10 scales each pair down to at most 10 pulls.
+    Result<std::unique_ptr<NeighborhoodStrategy>> light = make(learned, "10");
+    ASSERT_TRUE(light.is_ok());
+    Result<ContextualPrior> capped = parse_contextual_prior(light.value()->learned_state());
+    ASSERT_TRUE(capped.is_ok());
+    EXPECT_NEAR(capped.value().arms[1].pulls, 10.0, 1e-12);
+    EXPECT_NEAR(capped.value().arms[1].evidence[0], 10.0, 1e-9);  // the bias feature's weight
+
+    // Refused: malformed text, another map's prior, a pair this run does not have.
+    EXPECT_EQ(make("{", "100").message().rfind("model: line 1", 0), 0u) << make("{", "100").message();
+    ContextualPrior other = saved.value();
+    other.map.hash ^= 1;
+    EXPECT_NE(make(write_contextual_prior(other), "100").message().find("obstacles differ"), std::string::npos);
+    ContextualPrior renamed = saved.value();
+    renamed.arms[0].name = "random-walk/5";
+    EXPECT_EQ(make(write_contextual_prior(renamed), "100").message(),
+              "model: the prior's pair 'random-walk/5' is not one of this run's (contextual-heuristics x contextual-sizes)");
 }
 
 }  // namespace

@@ -217,6 +217,28 @@ expect 2 "$work/bad.json: not JSON: line 2, column 13: expected a JSON value" --
   "$lnslab" solve --map "$map" --scen "$scen" --agents 20 --strategy svm --model "$work/bad.json"
 expect 2 "unknown strategy 'greedy'" -- "$lnslab" train svm --map "$map" --agents 20 --base greedy --out "$work/x.json"
 
+# The contextual bandit's prior: saved at the end of a run, read back by a later one, the
+# map and command recorded; refused on another map, and for strategies that keep nothing.
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --strategy contextual --max-iterations 200 \
+  --contextual-memory 1 --save-learned "$work/prior.json"
+node -e '
+const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+if (j.format !== "lnslab-contextual-prior" || j.map !== "lnslab-random-32-32-15" || j.arms.length !== 12) throw new Error(JSON.stringify(j).slice(0, 200));
+if (!j.command.includes("--save-learned")) throw new Error("command " + j.command);
+if (Math.round(j.arms.reduce((n, a) => n + a.pulls, 0)) !== 200) throw new Error("pulls do not add up to the iterations");
+' "$work/prior.json" || failures=$((failures + 1))
+for run in a b; do
+  expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --seed 3 --strategy contextual --model "$work/prior.json" \
+    --max-iterations 100 --out "$work/prior-$run.json"
+done
+[ "$(grep solution_hash "$work/prior-a.json")" = "$(grep solution_hash "$work/prior-b.json")" ] ||
+  { echo "FAIL: contextual prior: same seed and iterations gave different solutions"; failures=$((failures + 1)); }
+expect 2 "$work/prior.json: the model was trained on map 'lnslab-random-32-32-15' (32x32), not on this 16x16 map" -- \
+  "$lnslab" solve --map "$maps/lnslab-empty-16-16.map" --scen "$maps/lnslab-empty-16-16-1.scen" --agents 20 --strategy contextual \
+  --model "$work/prior.json"
+expect 2 "--save-learned: --strategy random-walk keeps nothing it learns" -- \
+  "$lnslab" solve --map "$map" --scen "$scen" --agents 20 --strategy random-walk --save-learned "$work/x.json"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"
   exit 1

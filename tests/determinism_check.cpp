@@ -133,7 +133,7 @@ int main() {
         options.strategy = std::string(entry.name);
         options.max_iterations = 300;
         for (const OptionSpec& spec : entry.options) {
-            if (spec.name == kModelOption) options.options.set(spec, entry.name == "ori-svm" ? kCheckOriSvmModel : kCheckSvmModel);
+            if (entry.learned && spec.name == kModelOption) options.options.set(spec, entry.name == "ori-svm" ? kCheckOriSvmModel : kCheckSvmModel);
         }
         check("strategy/" + std::string(entry.name), mild, improved(mild, pp, options, clock));
     }

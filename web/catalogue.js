@@ -50,6 +50,13 @@ export class Catalogue {
     return Boolean(this.entry('strategy', name)?.choosesSize);
   }
 
+  /** Whether strategy `name` reads a model file: a learned one needs it, others (the contextual
+   * bandit: a prior) may take one. */
+  takesModel(name) {
+    const entry = this.entry('strategy', name);
+    return Boolean(entry && (entry.learned || entry.options.includes('model')));
+  }
+
   /** The options that the parts chosen in `chosen` ({init, strategy, replan}: names) read:
    * [{part, entry, parameters}] for each chosen part that declares any. */
   optionsOf(chosen) {

@@ -49,11 +49,12 @@ export class ModelStore {
     return this.shipped.filter((m) => m.strategy === strategy).map((m) => m.map);
   }
 
-  /** One line on what strategy `strategy` uses on `map`. */
-  describe(strategy, map) {
+  /** One line on what strategy `strategy` uses on `map`; `optional`: it runs without a model. */
+  describe(strategy, map, optional = false) {
     const found = this.find(strategy, map);
     if (found?.opened) return `Model: ${found.name} (opened).`;
     if (found) return `Model: ${found.name}, shipped with lnslab for this map.`;
+    if (optional) return 'No model: it starts from nothing (open a prior that lnslab solve --save-learned wrote to start from it).';
     const maps = this.mapsWith(strategy);
     return `No model for this map: open one (lnslab train svm makes them)` +
       (maps.length ? `, or choose a map with a shipped one: ${maps.join(', ')}.` : '.');

@@ -48,7 +48,7 @@ export class SolverControls {
   settings() {
     const out = { pace: $('pace').value, options: this.changedOptions(), files: {} };
     const strategy = $('strategy').value;
-    const model = this.catalogue.entry('strategy', strategy)?.learned && this.models.find(strategy, this.currentMap());
+    const model = this.catalogue.takesModel(strategy) && this.models.find(strategy, this.currentMap());
     if (model?.opened) out.files.model = model.name;
     for (const c of GENERAL_CONTROLS) out[c.field] = readControl($(c.id), this.catalogue.parameter(c.parameter));
     return out;
@@ -77,18 +77,21 @@ export class SolverControls {
     this.showChosenParts();
   }
 
-  /** The configure() fields strategy `strategy` needs beyond sessionConfig(): {model: text} for a
-   * learned one ({} for the others), or null when it has no model for the map. */
+  /** The configure() fields strategy `strategy` needs beyond sessionConfig(): {model: text} when
+   * it takes a model and has one ({} for the others and when an optional one is missing), or
+   * null when a learned strategy has no model for the map. */
   async modelConfig(strategy) {
-    if (!this.catalogue.entry('strategy', strategy)?.learned) return {};
+    if (!this.catalogue.takesModel(strategy)) return {};
     const text = await this.models.text(strategy, this.currentMap());
-    return text === null ? null : { [this.catalogue.parameter('model').key]: text };
+    if (text === null) return this.catalogue.entry('strategy', strategy).learned ? null : {};
+    return { [this.catalogue.parameter('model').key]: text };
   }
 
   /** Shows, in the options form, which model the chosen learned strategy uses on the current map. */
   showModel() {
     const status = document.getElementById('model-status');
-    if (status) status.textContent = this.models.describe($('strategy').value, this.currentMap());
+    const strategy = $('strategy').value;
+    if (status) status.textContent = this.models.describe(strategy, this.currentMap(), !this.catalogue.entry('strategy', strategy)?.learned);
   }
 
   chosenParts() {

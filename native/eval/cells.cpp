@@ -17,10 +17,10 @@ std::string initial_key(const PlanMap& map, int agents, int scenario, std::uint6
            std::to_string(seed) + "/" + solver;
 }
 
-void append_options(std::vector<std::string>& args, const SolveOptionList& options) {
+void append_options(std::vector<std::string>& args, const SolveOptionList& options, const std::string& map_name) {
     for (const auto& [name, value] : options) {
         args.push_back("--" + name);
-        if (!value.empty()) args.push_back(value);
+        if (!value.empty()) args.push_back(with_map_name(value, map_name));
     }
 }
 
@@ -31,7 +31,7 @@ std::vector<std::string> defining_arguments(const Plan& plan, const Cell& cell) 
         if (!plan.initial.profile.empty()) args.insert(args.end(), {"--profile", plan.initial.profile});
         args.insert(args.end(), {"--init", cell.init_solver, "--init-time-limit", format_number(plan.initial.time_limit_s),
                                  "--time-limit", "0"});
-        append_options(args, plan.initial.options);
+        append_options(args, plan.initial.options, cell.map);
         return args;
     }
     const PlanMethod* method = nullptr;
@@ -42,7 +42,7 @@ std::vector<std::string> defining_arguments(const Plan& plan, const Cell& cell) 
     args.insert(args.end(), {"--strategy", cell.strategy});
     if (cell.size) args.insert(args.end(), {"--neighborhood-size", std::to_string(*cell.size)});
     args.insert(args.end(), {"--replan", cell.replan, "--time-limit", format_number(cell.time_limit_s)});
-    append_options(args, method->options);
+    append_options(args, method->options, cell.map);
     return args;
 }
 

@@ -36,14 +36,6 @@ bool plain_name(const std::string& name) {
     });
 }
 
-// Replaces every "{map}" in `pattern` by `name`.
-std::string with_map_name(std::string pattern, const std::string& name) {
-    for (std::size_t at = pattern.find("{map}"); at != std::string::npos; at = pattern.find("{map}", at + name.size())) {
-        pattern.replace(at, 5, name);
-    }
-    return pattern;
-}
-
 std::string absolute_from(const std::string& base, const std::string& path) {
     const fs::path p(path);
     return (p.is_absolute() ? p : fs::path(base) / p).lexically_normal().string();
@@ -259,6 +251,13 @@ Status read_initial(const json* entry, const std::string& plan_profile, PlanInit
 
 }  // namespace
 
+std::string with_map_name(std::string text, const std::string& map_name) {
+    for (std::size_t at = text.find("{map}"); at != std::string::npos; at = text.find("{map}", at + map_name.size())) {
+        text.replace(at, 5, map_name);
+    }
+    return text;
+}
+
 std::string PlanMap::scenario_path(int scenario) const {
     std::string path = scenario_pattern;
     path.replace(path.find(kScenarioField), std::string(kScenarioField).size(), std::to_string(scenario));
@@ -368,6 +367,21 @@ Status check_plan_files(const Plan& plan) {
             std::error_code ec;
             if (!fs::is_regular_file(file, ec)) {
                 return Status::error("maps." + map.name + ": no file '" + file + "' (set maps_root in the plan or $LNSLAB_MAPS)");
+            }
+        }
+    }
+    // Files that methods' text options (models) name, on each map.
+    const std::vector<Parameter> parameters = session_parameters();
+    for (const PlanMethod& method : plan.methods) {
+        for (const auto& [name, value] : method.options) {
+            const Parameter* parameter = find_parameter(parameters, name);
+            if (parameter == nullptr || parameter->type != OptionType::kText) continue;
+            for (const PlanMap& map : plan.maps) {
+                const std::string file = with_map_name(value, map.name);
+                std::error_code ec;
+                if (!fs::is_regular_file(file, ec)) {
+                    return Status::error("methods." + method.name + ".options." + name + ": no file '" + file + "' for map " + map.name);
+                }
             }
         }
     }

@@ -69,6 +69,10 @@ struct Plan {
     int max_attempts() const { return 1 + retries; }
 };
 
+/// `text` with every "{map}" replaced by `map_name`: in the map and scenario file patterns and in
+/// the methods' option values (e.g. "maps/models/{map}-contextual.json").
+std::string with_map_name(std::string text, const std::string& map_name);
+
 /// Where the plan's relative paths start and what the environment says.
 struct PlanContext {
     std::string plan_file;           ///< as given on the command line

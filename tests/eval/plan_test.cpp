@@ -216,6 +216,20 @@ TEST(EvalPlan, CommandLinesStartCellsFromTheirStoredInitialState) {
     EXPECT_EQ(cells[1].variant, "--profile paper --max-iterations 50 --no-validate --accept strict");
 }
 
+TEST(EvalPlan, OptionValuesNameTheirCellsMapAndTheFilesTheyNameAreChecked) {
+    Plan plan = parsed(bundled_plan(R"("scenarios": [1], "methods": [{"name": "C", "strategy": "contextual",
+        "options": {"model": "no-such-folder/{map}-contextual.json"}}], "time_limits": [1])"));
+    const std::vector<Cell> cells = native::expand_cells(plan);
+    ASSERT_EQ(cells.size(), 2u);
+    const std::vector<std::string> command = native::solve_command(plan, cells[1], "lnslab");
+    const auto model = std::find(command.begin(), command.end(), "--model");
+    ASSERT_NE(model, command.end());
+    EXPECT_EQ(*(model + 1), "no-such-folder/lnslab-random-32-32-15-contextual.json");
+    EXPECT_EQ(native::check_plan_files(plan).message(),
+              "methods.C.options.model: no file 'no-such-folder/lnslab-random-32-32-15-contextual.json' for map "
+              "lnslab-random-32-32-15");
+}
+
 TEST(EvalPlan, CommandLineTextQuotesForTheShell) {
     EXPECT_EQ(native::command_line_text({"lnslab", "--map", "a b.map", "it's", "x=1,2"}), "lnslab --map 'a b.map' 'it'\\''s' x=1,2");
 }
@@ -256,7 +270,8 @@ TEST(EvalPlan, TheBenchPlansParse) {
     };
     for (const Expected& e : {Expected{"tiny.json", 2, 6}, Expected{"paper-60s-medium-small.json", 12, 120},
                               Expected{"paper-60s-medium-small-lnslab.json", 12, 120}, Expected{"paper-full.json", 1500, 72000},
-                              Expected{"svm-60s-medium.json", 30, 120}, Expected{"nns-60s-medium.json", 30, 120}}) {
+                              Expected{"svm-60s-medium.json", 30, 120}, Expected{"nns-60s-medium.json", 30, 120},
+                              Expected{"contextual-prior-60s-medium.json", 30, 30}}) {
         native::PlanContext context;
         context.plan_file = std::string(LNSLAB_SOURCE_DIR) + "/bench/plans/" + e.file;
         context.working_dir = "/tmp";

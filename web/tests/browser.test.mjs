@@ -5,6 +5,7 @@
 //   LNSLAB_WEB (default build/web)
 
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import test from 'node:test';
@@ -185,6 +186,24 @@ test('a learned strategy says it needs a model where none is shipped', async () 
   await page.waitForSelector('#error:not([hidden])');
   assert.match(await page.textContent('#error'), /^svm needs a trained model\. No model for this map/);
   assert.doesNotMatch(await page.textContent('#native-command'), /--model/);
+  assert.deepEqual(browser.errors, []);
+});
+
+test('contextual runs without a prior, and from one opened as its model', async () => {
+  const cli = path.resolve(root, process.env.LNSLAB_CLI ?? 'build/native/native/lnslab');
+  fs.mkdirSync(shots, { recursive: true });
+  const prior = path.join(shots, 'contextual-prior.json');
+  execFileSync(cli, ['solve', '--map', path.join(root, 'maps/lnslab-random-32-32-15.map'), '--scen',
+    path.join(root, 'maps/lnslab-random-32-32-15-1.scen'), '--agents', '100', '--strategy', 'contextual',
+    '--max-iterations', '100', '--save-learned', prior], { stdio: 'ignore' });
+  await openPage('#map=bundled:lnslab-random-32-32-15&scen=lnslab-random-32-32-15-1.scen&agents=100&strategy=contextual&budget=1');
+  assert.match(await page.textContent('#model-status'), /^No model: it starts from nothing/);
+  await page.setInputFiles('#option-model', prior);
+  await page.waitForFunction(() => document.getElementById('model-status').textContent === 'Model: contextual-prior.json (opened).');
+  await page.click('#start');
+  await waitForStatus(/Finished/, 30000);
+  assert.ok(await numberIn(page, '#iterations') > 0);
+  assert.match(await page.textContent('#native-command'), /--model contextual-prior\.json/);
   assert.deepEqual(browser.errors, []);
 });
 

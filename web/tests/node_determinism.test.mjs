@@ -107,6 +107,26 @@ for (const strategy of ['svm', 'ori-svm']) {
   });
 }
 
+// The contextual bandit started from a prior that a native run saved: the same run in both.
+test('wasm equals native: contextual from a saved prior, 150 iterations', () => {
+  const prior = path.join(work, 'prior.json');
+  execFileSync(cli, ['solve', '--map', instance.map, '--scen', instance.scen, '--agents', String(instance.agents), '--seed', '1',
+    '--strategy', 'contextual', '--max-iterations', '150', '--save-learned', prior], { stdio: ['ignore', 'ignore', 'inherit'] });
+  const out = path.join(work, 'contextual-prior.json');
+  execFileSync(cli, ['solve', '--map', instance.map, '--scen', instance.scen, '--agents', String(instance.agents), '--seed', '2',
+    '--strategy', 'contextual', '--model', prior, '--max-iterations', '150', '--out', out], { stdio: ['ignore', 'ignore', 'inherit'] });
+  const native = JSON.parse(fs.readFileSync(out, 'utf8'));
+  const session = new lnslab.Session();
+  assert.ok(session.load(mapText, scenText, instance.agents).ok);
+  const configured = session.configure({ seed: 2, strategy: 'contextual', model: fs.readFileSync(prior, 'utf8'), maxIterations: 150 });
+  assert.ok(configured.ok, configured.message);
+  assert.ok(session.start().ok);
+  const report = runToEnd(session);
+  assert.equal(report.iterations, 150);
+  assert.equal(report.sumOfCosts, native.final.sum_of_costs);
+  assert.equal(session.solutionHash(), native.solution_hash);
+});
+
 test('a model for another map or setting is refused with its reason', () => {
   const session = loadedSession();
   const model = fs.readFileSync(path.join(root, 'tests/data/check-svm.json'), 'utf8');

@@ -1,5 +1,6 @@
 #include "neighborhood/contextual.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -59,12 +60,15 @@ double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_wo
         width += z[static_cast<std::size_t>(i)] * z[static_cast<std::size_t>(i)];
     }
     // Gain per unit of work: an arm not tried yet counts as costly as the average.
-    const double relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work : 1.0;
+    const double relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work
+                                 : prior_relative_work > 0.0  ? prior_relative_work
+                                                              : 1.0;
     return (mean + exploration * std::sqrt(width) * sample_normal(rng)) / relative_work;
 }
 
 void ContextualStrategy::ArmModel::learn(const Vector& x, double gain, double new_work, double memory) {
     if (new_work > 0.0) work = work == 0.0 ? new_work : (1.0 - kArmWorkWeight) * work + kArmWorkWeight * new_work;
+    pulls = memory * pulls + 1.0;
     // Discounted: old evidence keeps weight `memory`, the prior keeps its mass.
     for (int i = 0; i < kF; ++i) {
         for (int j = 0; j < kF; ++j) {
@@ -76,8 +80,32 @@ void ContextualStrategy::ArmModel::learn(const Vector& x, double gain, double ne
     refresh();
 }
 
+void ContextualStrategy::ArmModel::start_from(const ContextualArmPrior& prior, double weight) {
+    const double scale = prior.pulls > weight ? weight / prior.pulls : 1.0;
+    for (int i = 0; i < kF; ++i) {
+        for (int j = 0; j < kF; ++j) a[at(i, j)] = scale * prior.evidence[at(i, j)] + (i == j ? kRidge : 0.0);
+        b[static_cast<std::size_t>(i)] = scale * prior.gain[static_cast<std::size_t>(i)];
+    }
+    pulls = scale * prior.pulls;
+    prior_relative_work = prior.relative_work;
+    refresh();
+}
+
+ContextualArmPrior ContextualStrategy::ArmModel::as_prior(std::string name, double mean_work) const {
+    ContextualArmPrior prior;
+    prior.name = std::move(name);
+    prior.pulls = pulls;
+    prior.relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work : prior_relative_work;
+    for (int i = 0; i < kF; ++i) {
+        for (int j = 0; j < kF; ++j) prior.evidence[at(i, j)] = a[at(i, j)] - (i == j ? kRidge : 0.0);
+        prior.gain[static_cast<std::size_t>(i)] = b[static_cast<std::size_t>(i)];
+    }
+    return prior;
+}
+
 ContextualStrategy::ContextualStrategy(const StrategyContext& context)
-    : sizes_(context.options.integers("contextual-sizes")),
+    : map_(MapIdentity::of(context.instance.grid(), "")),
+      sizes_(context.options.integers("contextual-sizes")),
       exploration_(context.options.real("contextual-exploration")),
       memory_(context.options.real("contextual-memory")) {
     for (const std::string_view name : context.options.names("contextual-heuristics")) {
@@ -91,6 +119,34 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
     }
     models_.resize(names_.size());
     choices_.assign(names_.size(), 0);
+}
+
+Result<std::unique_ptr<NeighborhoodStrategy>> ContextualStrategy::make(const StrategyContext& context) {
+    auto strategy = std::make_unique<ContextualStrategy>(context);
+    const std::string_view text = context.options.text(kModelOption);
+    if (text.empty()) return std::unique_ptr<NeighborhoodStrategy>(std::move(strategy));
+    Result<ContextualPrior> prior = parse_contextual_prior(text);
+    if (!prior.is_ok()) return Status::error("model: " + prior.message());
+    if (Status s = check_map_identity(prior.value().map, context.instance.grid()); !s.is_ok()) {
+        return Status::error("model: " + s.message());
+    }
+    const double weight = context.options.real("contextual-prior-weight");
+    for (const ContextualArmPrior& arm : prior.value().arms) {
+        const auto found = std::find(strategy->names_.begin(), strategy->names_.end(), arm.name);
+        if (found == strategy->names_.end()) {
+            return Status::error("model: the prior's pair '" + arm.name +
+                                 "' is not one of this run's (contextual-heuristics x contextual-sizes)");
+        }
+        strategy->models_[static_cast<std::size_t>(found - strategy->names_.begin())].start_from(arm, weight);
+    }
+    return std::unique_ptr<NeighborhoodStrategy>(std::move(strategy));
+}
+
+std::string ContextualStrategy::learned_state() const {
+    ContextualPrior prior;
+    prior.map = map_;
+    for (std::size_t i = 0; i < models_.size(); ++i) prior.arms.push_back(models_[i].as_prior(names_[i], mean_work_));
+    return write_contextual_prior(prior);
 }
 
 void ContextualStrategy::refresh_delay_features(const SearchView& view) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lnslab/neighborhood/strategy_registry.hpp"
+#include "neighborhood/contextual_prior.hpp"
 #include "neighborhood/random_walk_prob.hpp"
 #include "neighborhood/top_delayed.hpp"
 
@@ -21,9 +22,10 @@ namespace lnslab {
 class ContextualStrategy final : public NeighborhoodStrategy {
 public:
     /// Context features: bias, remaining delay share, delayed-agent share.
-    static constexpr int kFeatures = 3;
+    static constexpr int kFeatures = kContextFeatures;
     /// Its options: contextual-heuristics, contextual-sizes, contextual-exploration,
-    /// contextual-memory, and those of its walks and of TACKLE's start agents.
+    /// contextual-memory, its prior (model, contextual-prior-weight), and those of its walks and
+    /// of TACKLE's start agents.
     static constexpr std::string_view kHeuristicNames[] = {"random-walk", "random-walk-prob", "intersection", "random",
                                                             "tackle"};
     static constexpr OptionSpec kOptions[] = {
@@ -35,12 +37,19 @@ public:
          "Contextual: scale of the posterior a pair's score is drawn from (0: greedy)", 0.0, 100.0},
         {"contextual-memory", OptionType::kReal, "0.99",
          "Contextual: weight each pair's past evidence keeps at each of its pulls (1: never forget)", 0.0, 1.0},
+        kModelOptionSpec,  // optional here: a prior
+        {"contextual-prior-weight", OptionType::kReal, "100",
+         "Contextual: the most pulls of evidence a pair's prior counts for", 0.0, 1e15},
         kWalkConflictsOption,
         RandomWalkProbStrategy::kOptions[1],
         kTopKOption,
     };
 
     explicit ContextualStrategy(const StrategyContext& context);
+
+    /// Makes the strategy and starts its pairs from the prior in its model option, if any; fails
+    /// for a malformed prior, one of another map, or one naming a pair it does not have.
+    static Result<std::unique_ptr<NeighborhoodStrategy>> make(const StrategyContext& context);
 
     /// Chooses the pair whose rate drawn from its posterior at the current context is highest and
     /// lets its heuristic select; `size` is ignored. A selection that finds nothing counts as a
@@ -51,6 +60,8 @@ public:
     void observe(const NeighborhoodOutcome& outcome) override;
     /// One arm per pair, named like "random-walk-prob/16".
     ArmReport arms() const override { return {names_, choices_, arm_}; }
+    /// Every pair's evidence so far, as a prior for later runs on this map.
+    std::string learned_state() const override;
 
     /// The bandit's own work of one iteration, without the heuristic (for tests and the benchmark
     /// of its overhead): builds the context of `view` and returns the chosen arm.
@@ -76,6 +87,8 @@ private:
         Matrix cholesky{};  // lower triangle
         Vector theta{};
         double work = 0.0;  // running average of its iterations' work (0: not tried yet)
+        double pulls = 0.0;          // weight of its evidence (discounted like it)
+        double prior_relative_work = 0.0;  // its work over the average, from a prior (0: none)
 
         ArmModel();
         // A draw of the arm's gain per unit of work at context `x`, relative to `mean_work`.
@@ -83,10 +96,15 @@ private:
         // Adds the evidence (x, gain, work); old evidence keeps weight `memory`.
         void learn(const Vector& x, double gain, double work, double memory);
         void refresh();
+        // Replaces the evidence by `prior`'s, scaled down to at most `weight` pulls.
+        void start_from(const ContextualArmPrior& prior, double weight);
+        // The evidence as a prior, the work relative to `mean_work`.
+        ContextualArmPrior as_prior(std::string name, double mean_work) const;
     };
 
     void refresh_delay_features(const SearchView& view);
 
+    MapIdentity map_;  // the map its evidence is of
     std::vector<std::unique_ptr<NeighborhoodStrategy>> heuristics_;
     std::vector<std::string_view> heuristic_names_;  // their registry names
     std::vector<int> sizes_;

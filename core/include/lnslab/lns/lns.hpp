@@ -170,6 +170,8 @@ public:
     const LnsOptions& options() const { return options_; }
     /// The strategy's arms and their choice counts (empty unless it learns which arm to use).
     ArmReport arms() const { return strategy_->arms(); }
+    /// What the strategy has learned, for a later run (empty unless it keeps something).
+    std::string learned_state() const { return strategy_->learned_state(); }
     /// Single-agent planner counters.
     const PlannerStats& planner_stats() const { return replanner_->planner_stats(); }
 

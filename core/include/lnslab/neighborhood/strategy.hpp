@@ -85,6 +85,10 @@ public:
     /// The arms of a strategy that learns which heuristic or size to use (empty otherwise): what
     /// the teaching view charts.
     virtual ArmReport arms() const { return {}; }
+
+    /// What the strategy has learned, as the text of its "model" option that starts a later run
+    /// on this map from it (the contextual bandit's prior); empty for strategies that keep nothing.
+    virtual std::string learned_state() const { return {}; }
 };
 
 }  // namespace lnslab

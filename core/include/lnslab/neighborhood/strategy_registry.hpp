@@ -57,7 +57,7 @@ inline constexpr std::string_view kModelOption = "model";
 inline constexpr OptionSpec kModelOptionSpec{
     kModelOption, OptionType::kText, "",
     "learned strategies: the trained model, from lnslab train svm or train nns (the command line's default: "
-    "maps/models/<map>-<strategy>.json)"};
+    "maps/models/<map>-<strategy>.json); contextual: an optional prior, from lnslab solve --save-learned"};
 
 /// Every strategy, in the order front ends list them.
 std::span<const StrategyEntry> strategy_registry();
