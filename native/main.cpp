@@ -27,12 +27,14 @@ int main(int argc, char** argv) {
     CLI::App& gen_cmd = add_gen_command(app, gen_map, gen_scenario);
     CLI::App& eval_cmd = add_eval_command(app, eval);
     CLI::App& report_cmd = add_report_command(app, report);
+    std::string command_line;  // recorded in the files that trainings and --save-learned write
+    for (int i = 0; i < argc; ++i) command_line += (i == 0 ? "lnslab" : std::string(" ") + argv[i]);
+    solve.command = command_line;
     TrainSvmOptions train_svm;
-    for (int i = 0; i < argc; ++i) train_svm.command += (i == 0 ? "lnslab" : std::string(" ") + argv[i]);
+    train_svm.command = command_line;
     CLI::App& train_cmd = add_train_command(app, train_svm);
     TrainNnsOptions train_nns;
-    train_nns.command = train_svm.command;
-    solve.command = train_svm.command;
+    train_nns.command = command_line;
     CLI::App& train_nns_cmd = add_train_nns_command(train_cmd, train_nns);
     CollectOptions collect;
     CLI::App& collect_cmd = add_collect_command(app, collect);

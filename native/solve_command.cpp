@@ -40,7 +40,8 @@ std::string progress_text(const Lns& lns) {
 
 // What the strategy learned, with the map's name and the command that made it.
 Status write_learned(const SolveOptions& o, const Lns& lns) {
-    nlohmann::ordered_json learned = nlohmann::ordered_json::parse(lns.learned_state());
+    nlohmann::ordered_json learned = nlohmann::ordered_json::parse(lns.learned_state(), nullptr, false);
+    if (learned.is_discarded() || !learned.is_object()) return Status::error("--save-learned: the strategy wrote no JSON object");
     learned["map"] = std::filesystem::path(o.map_path).stem().string();
     learned["command"] = o.command;
     return write_text_file(o.learned_path, learned.dump(2) + "\n");
@@ -155,6 +156,9 @@ Result<SessionConfig> solve_config(const SolveOptions& o, std::vector<OptionFile
     if (strategy != nullptr && !strategy->default_replanner.empty() && !replan_given) {
         config.lns.replanner = std::string(strategy->default_replanner);
     }
+    if (!o.learned_path.empty() && strategy != nullptr && !strategy->keeps_learned_state) {
+        return Status::error("--save-learned: --strategy " + std::string(strategy->name) + " keeps nothing it learns");
+    }
     const bool model_given = std::any_of(files.begin(), files.end(), [](const OptionFile& f) { return f.option == kModelOption; });
     if (strategy != nullptr && strategy->learned && !model_given) {
         const std::string map = std::filesystem::path(o.map_path).stem().string();
@@ -233,9 +237,6 @@ int run_solve(const SolveOptions& o) {
     }
     report.initial_sum_of_costs = sum_of_costs(*session.initial_solution());
     const Lns& lns = *session.search();
-    if (!o.learned_path.empty() && lns.learned_state().empty()) {
-        return fail_usage("--save-learned: --strategy " + lns.options().strategy + " keeps nothing it learns (contextual does)");
-    }
     current_activity() = "searching (LNS)";
     ProgressLine progress;
     while (!lns.finished()) {

@@ -2,7 +2,7 @@
 # Trains the contextual bandit's priors shipped in maps/models/<map>-contextual.json: per benchmark
 # map, $SCENES (default 4) scenarios that `lnslab gen scen --seed <700 + i>` generates at the map's
 # medium agent count (never the benchmark's random-1..25), each solved for $ITERATIONS (default
-# 20000) LNS iterations from its LNS2 solution with --contextual-memory 1 (nothing forgotten).
+# 30000) LNS iterations from its LNS2 solution with --contextual-memory 1 (nothing forgotten).
 # Each run starts from the evidence of the runs before it (--model, its weight unlimited) and
 # saves the sum (--save-learned), so the last run's file is the prior. Console output goes to
 # maps/models/logs/<map>-contextual.txt. Needs the MovingAI maps ($LNSLAB_MAPS, default ../shared/maps).
@@ -14,7 +14,7 @@ lnslab="${LNSLAB:-build/native/native/lnslab}"
 maps="${LNSLAB_MAPS:-../shared/maps}"
 out=maps/models
 scenes="${SCENES:-4}"
-iterations="${ITERATIONS:-20000}"
+iterations="${ITERATIONS:-30000}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out/logs"

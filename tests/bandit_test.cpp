@@ -374,6 +374,16 @@ TEST_F(BanditStrategyTest, ContextualPriorCarriesEvidenceToALaterRun) {
     renamed.arms[0].name = "random-walk/5";
     EXPECT_EQ(make(write_contextual_prior(renamed), "100").message(),
               "model: the prior's pair 'random-walk/5' is not one of this run's (contextual-heuristics x contextual-sizes)");
+    ContextualPrior twice = saved.value();
+    twice.arms[1].name = twice.arms[0].name;
+    EXPECT_EQ(make(write_contextual_prior(twice), "100").message(), "model: arms[1]: pair 'random-walk/4' is listed twice");
+    ContextualPrior unweighted = saved.value();
+    unweighted.arms[1].pulls = 0.0;  // would escape the weight cap
+    EXPECT_EQ(make(write_contextual_prior(unweighted), "100").message(),
+              "model: arms[1]: its evidence's first entry must equal \"pulls\"");
+    ContextualPrior lopsided = saved.value();
+    lopsided.arms[1].evidence[1] += 1.0;
+    EXPECT_EQ(make(write_contextual_prior(lopsided), "100").message(), "model: arms[1]: its evidence is not symmetric");
 }
 
 }  // namespace

@@ -22,8 +22,8 @@ const GENERAL_CONTROLS = Object.freeze([
 
 export class SolverControls {
   /** Sets the panel up from `catalogue` with the core's defaults; `onChange()` hears of every
-   * edit; `models` (a ModelStore) and `currentMap()` (the map source) tell which model a learned
-   * strategy uses, shown in its form, where a model file can be opened. */
+   * edit; `models` (a ModelStore) and `currentMap()` (the map source) tell which model a strategy
+   * that takes one uses, shown in its form, where a model file can be opened. */
   constructor(catalogue, { onChange, models, currentMap }) {
     this.catalogue = catalogue;
     this.onChange = onChange;
@@ -87,7 +87,7 @@ export class SolverControls {
     return { [this.catalogue.parameter('model').key]: text };
   }
 
-  /** Shows, in the options form, which model the chosen learned strategy uses on the current map. */
+  /** Shows, in the options form, which model the chosen strategy uses on the current map. */
   showModel() {
     const status = document.getElementById('model-status');
     const strategy = $('strategy').value;

@@ -370,20 +370,25 @@ Status check_plan_files(const Plan& plan) {
             }
         }
     }
-    // Files that methods' text options (models) name, on each map.
+    // Files that text options (models) name, on each map, from the folder lnslab eval runs in.
     const std::vector<Parameter> parameters = session_parameters();
-    for (const PlanMethod& method : plan.methods) {
-        for (const auto& [name, value] : method.options) {
+    const auto check_options = [&](const std::string& where, const SolveOptionList& options) {
+        for (const auto& [name, value] : options) {
             const Parameter* parameter = find_parameter(parameters, name);
             if (parameter == nullptr || parameter->type != OptionType::kText) continue;
             for (const PlanMap& map : plan.maps) {
                 const std::string file = with_map_name(value, map.name);
                 std::error_code ec;
                 if (!fs::is_regular_file(file, ec)) {
-                    return Status::error("methods." + method.name + ".options." + name + ": no file '" + file + "' for map " + map.name);
+                    return Status::error(where + ".options." + name + ": no file '" + file + "' for map " + map.name);
                 }
             }
         }
+        return Status::ok();
+    };
+    if (Status s = check_options("initial", plan.initial.options); !s.is_ok()) return s;
+    for (const PlanMethod& method : plan.methods) {
+        if (Status s = check_options("methods." + method.name, method.options); !s.is_ok()) return s;
     }
     return Status::ok();
 }

@@ -137,7 +137,8 @@ Result<std::unique_ptr<NeighborhoodStrategy>> ContextualStrategy::make(const Str
             return Status::error("model: the prior's pair '" + arm.name +
                                  "' is not one of this run's (contextual-heuristics x contextual-sizes)");
         }
-        strategy->models_[static_cast<std::size_t>(found - strategy->names_.begin())].start_from(arm, weight);
+        // A weight of 0 checks the prior but leaves the pairs as without one.
+        if (weight > 0.0) strategy->models_[static_cast<std::size_t>(found - strategy->names_.begin())].start_from(arm, weight);
     }
     return std::unique_ptr<NeighborhoodStrategy>(std::move(strategy));
 }

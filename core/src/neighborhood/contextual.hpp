@@ -39,7 +39,7 @@ public:
          "Contextual: weight each pair's past evidence keeps at each of its pulls (1: never forget)", 0.0, 1.0},
         kModelOptionSpec,  // optional here: a prior
         {"contextual-prior-weight", OptionType::kReal, "100",
-         "Contextual: the most pulls of evidence a pair's prior counts for", 0.0, 1e15},
+         "Contextual: the most pulls of evidence a pair's prior counts for (0: the prior is checked, not used)", 0.0, 1e15},
         kWalkConflictsOption,
         RandomWalkProbStrategy::kOptions[1],
         kTopKOption,

@@ -1,5 +1,6 @@
 #include "neighborhood/contextual_prior.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "learn/model_json.hpp"
@@ -10,7 +11,28 @@ namespace {
 constexpr std::string_view kFormat = "lnslab-contextual-prior";
 constexpr int kVersion = 1;
 
-// Reads the array member `key` of `object` into `out`: exactly out.size() finite numbers.
+// The first way `arm`'s evidence cannot be a sum of weighted x xᵀ over contexts whose first
+// feature is 1 (so that its first entry is its weight, `pulls`), or "" when it can be: it is
+// symmetric, its diagonal is not negative, and no entry exceeds the geometric mean of its
+// diagonal entries.
+std::string evidence_problem(const ContextualArmPrior& arm) {
+    constexpr int kF = kContextFeatures;
+    const auto& e = arm.evidence;
+    const double tolerance = 1e-9 * std::max(1.0, arm.pulls);
+    if (std::fabs(e[0] - arm.pulls) > tolerance) return "its evidence's first entry must equal \"pulls\"";
+    for (int i = 0; i < kF; ++i) {
+        if (e[static_cast<std::size_t>(i * kF + i)] < 0.0) return "its evidence has a negative diagonal entry";
+        for (int j = 0; j < i; ++j) {
+            const double ij = e[static_cast<std::size_t>(i * kF + j)];
+            if (std::fabs(ij - e[static_cast<std::size_t>(j * kF + i)]) > tolerance) return "its evidence is not symmetric";
+            const double bound = std::sqrt(e[static_cast<std::size_t>(i * kF + i)] * e[static_cast<std::size_t>(j * kF + j)]);
+            if (std::fabs(ij) > bound + tolerance) return "its evidence is not positive semidefinite";
+        }
+    }
+    return "";
+}
+
+// Reads the array member `key` of the reader's object into `out`: exactly N finite numbers.
 template <std::size_t N>
 void read_numbers(model_json::Reader& reader, std::string_view key, std::array<double, N>& out) {
     const json::Value* array = reader.member(key, json::Value::Kind::kArray, "an array of numbers");
@@ -68,6 +90,12 @@ Result<ContextualPrior> parse_contextual_prior(std::string_view text) {
         if (reader.ok() && !(arm.pulls >= 0.0 && std::isfinite(arm.pulls))) reader.fail("\"pulls\" must be a finite number >= 0");
         if (reader.ok() && !(arm.relative_work >= 0.0 && std::isfinite(arm.relative_work))) {
             reader.fail("\"relative_work\" must be a finite number >= 0");
+        }
+        if (reader.ok()) {
+            if (const std::string problem = evidence_problem(arm); !problem.empty()) reader.fail(problem);
+        }
+        for (const ContextualArmPrior& earlier : prior.arms) {
+            if (reader.ok() && earlier.name == arm.name) reader.fail("pair '" + arm.name + "' is listed twice");
         }
         if (!reader.ok()) return Status::error(reader.error());
         prior.arms.push_back(std::move(arm));

@@ -13,14 +13,18 @@
 
 namespace lnslab {
 
-/// Features of the contextual bandit's context vector.
+/// Features of the contextual bandit's context vector, the first always 1: the size of a prior's
+/// arrays.
 inline constexpr int kContextFeatures = 3;
 
 /// What one pair learned: its ridge regression's data without the ridge.
 struct ContextualArmPrior {
     std::string name;                 ///< e.g. "random-walk-prob/8"
-    double pulls = 0.0;               ///< weight of its evidence, in (discounted) pulls
-    double relative_work = 0.0;       ///< its average work over an average iteration's (0: never tried)
+    double pulls = 0.0;               ///< weight of its evidence, in (discounted) pulls: evidence[0]
+    /// Its running average of work over that of all iterations, at the end of the run that saved
+    /// it (0: never tried). Both averages are of recent iterations, so a pair pulled seldom late
+    /// in that run carries a stale figure.
+    double relative_work = 0.0;
     std::array<double, kContextFeatures * kContextFeatures> evidence{};  ///< sum of w x x^T
     std::array<double, kContextFeatures> gain{};                         ///< sum of w g x
 };
@@ -31,7 +35,8 @@ struct ContextualPrior {
     std::vector<ContextualArmPrior> arms;
 };
 
-/// Reads a prior written by write_contextual_prior(); fails naming the first problem.
+/// Reads a prior written by write_contextual_prior(); fails naming the first problem, including
+/// evidence no run can have gathered (see ContextualArmPrior) and a pair listed twice.
 Result<ContextualPrior> parse_contextual_prior(std::string_view text);
 
 /// `prior` as JSON text, numbers exact.

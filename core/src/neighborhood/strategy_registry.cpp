@@ -53,7 +53,7 @@ const StrategyEntry kStrategies[] = {
     {"tackle", "TACKLE (Phan et al. 2026): a delay-drawn intent, redirected within the top K by counterfactual bandits",
      TackleStrategy::kOptions, construct<TackleStrategy>},
     {"contextual", "lnslab's contextual bandit: Thompson sampling of (heuristic, size) pairs by a linear model of the search",
-     ContextualStrategy::kOptions, ContextualStrategy::make, true},
+     ContextualStrategy::kOptions, ContextualStrategy::make, true, false, false, {}, true},
     {"svm", "SVM-LNS (Huang et al. 2022): a trained linear model ranks 20 candidates of its base strategy and size",
      kSvmOptions, SvmStrategy::make_unified, true, true},
     {"ori-svm", "SVM-LNS in Huang et al.'s setting: ranks candidates of random-walk or intersection, sizes 5-16",

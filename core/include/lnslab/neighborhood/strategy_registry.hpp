@@ -48,12 +48,16 @@ struct StrategyEntry {
     /// The replan solver its setting uses when the user names none (empty: the usual default),
     /// e.g. "pbs" for ori-nns (Yan & Wu replan with PBS). Front ends apply it.
     std::string_view default_replanner = {};
+    /// True when it can write what it learned (NeighborhoodStrategy::learned_state()) for a
+    /// later run's model option, as the contextual bandit writes its prior.
+    bool keeps_learned_state = false;
 };
 
-/// The option holding a learned strategy's model, as JSON text.
+/// The option holding a model as JSON text: a learned strategy's trained model, or another
+/// strategy's optional prior.
 inline constexpr std::string_view kModelOption = "model";
 
-/// The declaration of kModelOption, shared by every learned strategy.
+/// The declaration of kModelOption, shared by every strategy that reads one.
 inline constexpr OptionSpec kModelOptionSpec{
     kModelOption, OptionType::kText, "",
     "learned strategies: the trained model, from lnslab train svm or train nns (the command line's default: "
