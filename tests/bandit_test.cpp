@@ -384,6 +384,24 @@ TEST_F(BanditStrategyTest, ContextualPriorCarriesEvidenceToALaterRun) {
     ContextualPrior lopsided = saved.value();
     lopsided.arms[1].evidence[1] += 1.0;
     EXPECT_EQ(make(write_contextual_prior(lopsided), "100").message(), "model: arms[1]: its evidence is not symmetric");
+    ContextualPrior negative = saved.value();
+    negative.arms[1].evidence[4] = -1.0;
+    EXPECT_EQ(make(write_contextual_prior(negative), "100").message(), "model: arms[1]: its evidence has a negative diagonal entry");
+    ContextualPrior unbounded = saved.value();
+    unbounded.arms[1].evidence[1] = unbounded.arms[1].evidence[3] = 1e9;  // above the diagonal's geometric mean
+    EXPECT_EQ(make(write_contextual_prior(unbounded), "100").message(),
+              "model: arms[1]: its evidence is not positive semidefinite");
+
+    // A weight of 0 checks a prior but starts the pairs as without one.
+    EXPECT_FALSE(make(write_contextual_prior(renamed), "0").is_ok());
+    Result<std::unique_ptr<NeighborhoodStrategy>> unused = make(learned, "0");
+    ASSERT_TRUE(unused.is_ok());
+    Result<ContextualPrior> fresh = parse_contextual_prior(unused.value()->learned_state());
+    ASSERT_TRUE(fresh.is_ok());
+    for (const ContextualArmPrior& arm : fresh.value().arms) {
+        EXPECT_EQ(arm.pulls, 0.0);
+        EXPECT_EQ(arm.relative_work, 0.0);
+    }
 }
 
 }  // namespace
