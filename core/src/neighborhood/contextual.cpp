@@ -59,7 +59,7 @@ double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_wo
         z[static_cast<std::size_t>(i)] = sum / cholesky[at(i, i)];
         width += z[static_cast<std::size_t>(i)] * z[static_cast<std::size_t>(i)];
     }
-    // Gain per unit of work: an arm not tried yet counts as costly as the average.
+    // Gain per unit of work: an arm not tried yet counts as costly as its prior says, else as the average.
     const double relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work
                                  : prior_relative_work > 0.0  ? prior_relative_work
                                                               : 1.0;
