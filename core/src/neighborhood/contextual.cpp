@@ -68,7 +68,6 @@ double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_wo
 
 void ContextualStrategy::ArmModel::learn(const Vector& x, double gain, double new_work, double memory) {
     if (new_work > 0.0) work = work == 0.0 ? new_work : (1.0 - kArmWorkWeight) * work + kArmWorkWeight * new_work;
-    pulls = memory * pulls + 1.0;
     // Discounted: old evidence keeps weight `memory`, the prior keeps its mass.
     for (int i = 0; i < kF; ++i) {
         for (int j = 0; j < kF; ++j) {
@@ -86,7 +85,6 @@ void ContextualStrategy::ArmModel::start_from(const ContextualArmPrior& prior, d
         for (int j = 0; j < kF; ++j) a[at(i, j)] = scale * prior.evidence[at(i, j)] + (i == j ? kRidge : 0.0);
         b[static_cast<std::size_t>(i)] = scale * prior.gain[static_cast<std::size_t>(i)];
     }
-    pulls = scale * prior.pulls;
     prior_relative_work = prior.relative_work;
     refresh();
 }
@@ -94,7 +92,7 @@ void ContextualStrategy::ArmModel::start_from(const ContextualArmPrior& prior, d
 ContextualArmPrior ContextualStrategy::ArmModel::as_prior(std::string name, double mean_work) const {
     ContextualArmPrior prior;
     prior.name = std::move(name);
-    prior.pulls = pulls;
+    prior.pulls = a[at(0, 0)] - kRidge;  // the bias feature is 1, so this entry sums the pulls' weights
     prior.relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work : prior_relative_work;
     for (int i = 0; i < kF; ++i) {
         for (int j = 0; j < kF; ++j) prior.evidence[at(i, j)] = a[at(i, j)] - (i == j ? kRidge : 0.0);

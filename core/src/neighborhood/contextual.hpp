@@ -87,7 +87,6 @@ private:
         Matrix cholesky{};  // lower triangle
         Vector theta{};
         double work = 0.0;  // running average of its iterations' work (0: not tried yet)
-        double pulls = 0.0;          // weight of its evidence (discounted like it)
         double prior_relative_work = 0.0;  // its work over the average, from a prior (0: none)
 
         ArmModel();
