@@ -1,6 +1,6 @@
 // The bandit strategies: Bandit-LNS's statistics and draws, UCB1 by hand, Uni-Bandit's uniform
 // sizes, ADDRESS's and TACKLE's posteriors, the contextual bandit on a context-dependent stream
-// and with TACKLE's pairs, its prior carried from one run to the next.
+// and with TACKLE's pairs, its noise estimate, its prior carried from one run to the next.
 
 #include <gtest/gtest.h>
 
@@ -338,7 +338,8 @@ TEST_F(BanditStrategyTest, ContextualPriorCarriesEvidenceToALaterRun) {
 
     const auto make = [&](const std::string& model, const char* weight) {
         OptionValues values;
-        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[2], "0").is_ok());  // greedy
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[2], "0").is_ok());  // with fixed noise: greedy
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[6], "fixed").is_ok());  // contextual-noise
         EXPECT_TRUE(values.set(kModelOptionSpec, model).is_ok());
         EXPECT_TRUE(values.set(ContextualStrategy::kOptions[5], weight).is_ok());  // contextual-prior-weight
         return make_strategy("contextual", instance(), values);
@@ -402,6 +403,64 @@ TEST_F(BanditStrategyTest, ContextualPriorCarriesEvidenceToALaterRun) {
         EXPECT_EQ(arm.pulls, 0.0);
         EXPECT_EQ(arm.relative_work, 0.0);
     }
+}
+
+TEST_F(BanditStrategyTest, ContextualEstimatesEachPairsNoiseFromItsResiduals) {
+    // One pair, one context x, never forgetting: A = n x x^T + I and b = (sum g) x, so the
+    // regression explains b . theta = (sum g)^2 |x|^2 / (1 + n |x|^2) (Sherman-Morrison) of
+    // sum g^2, and v^2 = (2 * 0.1^2 + the rest) / (2 + n).
+    testing::ViewHolder holder(instance(), solution());
+    OptionValues values;
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[0], "random-walk").is_ok());
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[1], "4").is_ok());
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[3], "1").is_ok());  // contextual-memory
+    const OptionReader reader(ContextualStrategy::kOptions, values);
+    ContextualStrategy bandit(StrategyContext{instance(), reader});
+    const SearchView view{instance(), solution(), holder.table, holder.delays, 1u};
+    Rng rng(3);
+    EXPECT_DOUBLE_EQ(bandit.noise_scale(0), 0.1);  // no evidence: the prior's scale
+    const auto expected = [&](double n, double sum, double squares) {
+        double xx = 0.0;
+        for (const double x : bandit.last_context()) xx += x * x;
+        return std::sqrt((2.0 * 0.01 + squares - sum * sum * xx / (1.0 + n * xx)) / (2.0 + n));
+    };
+    // Gains 0 and 2 in turn: residuals of about 1.
+    for (int pull = 0; pull < 100; ++pull) {
+        ASSERT_EQ(bandit.choose_arm(view, rng), 0);
+        bandit.learn(pull % 2 == 0 ? 0.0 : 2.0);
+    }
+    EXPECT_NEAR(bandit.noise_scale(0), expected(100.0, 100.0, 200.0), 1e-9);
+    EXPECT_NEAR(bandit.noise_scale(0), 1.0, 0.02);
+    // A pair whose gain never varies: v falls well below the fixed 0.1.
+    ContextualStrategy steady(StrategyContext{instance(), reader});
+    for (int pull = 0; pull < 100; ++pull) {
+        steady.choose_arm(view, rng);
+        steady.learn(0.5);
+    }
+    EXPECT_NEAR(steady.noise_scale(0), expected(100.0, 50.0, 25.0), 1e-9);
+    EXPECT_LT(steady.noise_scale(0), 0.05);  // the ridge's shrinkage leaves a little
+    // The evidence travels in a prior with its gain squares; a prior saved before they were kept
+    // counts as of the fixed scale, 0.1.
+    Result<ContextualPrior> saved = parse_contextual_prior(bandit.learned_state());
+    ASSERT_TRUE(saved.is_ok()) << saved.message();
+    ASSERT_TRUE(saved.value().arms[0].gain_squares.has_value());
+    EXPECT_DOUBLE_EQ(*saved.value().arms[0].gain_squares, 200.0);
+    const auto from = [&](const ContextualPrior& prior) {
+        OptionValues with = values;
+        EXPECT_TRUE(with.set(kModelOptionSpec, write_contextual_prior(prior)).is_ok());
+        return make_strategy("contextual", instance(), with);
+    };
+    Result<std::unique_ptr<NeighborhoodStrategy>> carried = from(saved.value());
+    ASSERT_TRUE(carried.is_ok()) << carried.message();
+    EXPECT_NEAR(dynamic_cast<ContextualStrategy&>(*carried.value()).noise_scale(0), bandit.noise_scale(0), 1e-12);
+    ContextualPrior older = saved.value();
+    older.arms[0].gain_squares.reset();
+    Result<std::unique_ptr<NeighborhoodStrategy>> old = from(older);
+    ASSERT_TRUE(old.is_ok()) << old.message();
+    EXPECT_NEAR(dynamic_cast<ContextualStrategy&>(*old.value()).noise_scale(0), 0.1, 1e-12);
+    ContextualPrior negative = saved.value();
+    negative.arms[0].gain_squares = -1.0;
+    EXPECT_EQ(from(negative).message(), "model: arms[0]: \"gain_squares\" must be a finite number >= 0");
 }
 
 }  // namespace

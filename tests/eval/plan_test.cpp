@@ -271,7 +271,7 @@ TEST(EvalPlan, TheBenchPlansParse) {
     for (const Expected& e : {Expected{"tiny.json", 2, 6}, Expected{"paper-60s-medium-small.json", 12, 120},
                               Expected{"paper-60s-medium-small-lnslab.json", 12, 120}, Expected{"paper-full.json", 1500, 72000},
                               Expected{"svm-60s-medium.json", 30, 120}, Expected{"nns-60s-medium.json", 30, 120},
-                              Expected{"contextual-prior-60s-medium.json", 30, 120},
+                              Expected{"contextual-prior-60s-medium.json", 30, 180},
                               Expected{"contextual-prior-60s-m16.json", 10, 20}}) {
         native::PlanContext context;
         context.plan_file = std::string(LNSLAB_SOURCE_DIR) + "/bench/plans/" + e.file;

@@ -46,7 +46,7 @@ void ContextualStrategy::ArmModel::refresh() {
 }
 
 double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_work, double exploration,
-                                                 Rng& rng) const {
+                                                 bool estimated_noise, Rng& rng) const {
     // Linear Thompson sampling draws theta ~ N(theta_hat, v^2 A^-1); with one model per arm,
     // theta . x is then N(theta_hat . x, v^2 x^T A^-1 x), so one normal draw per arm suffices.
     double mean = 0.0;
@@ -63,7 +63,17 @@ double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_wo
     const double relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work
                                  : prior_relative_work > 0.0  ? prior_relative_work
                                                               : 1.0;
-    return (mean + exploration * std::sqrt(width) * sample_normal(rng)) / relative_work;
+    return (mean + noise_scale(exploration, estimated_noise) * std::sqrt(width) * sample_normal(rng)) / relative_work;
+}
+
+double ContextualStrategy::ArmModel::noise_scale(double exploration, bool estimated) const {
+    if (!estimated) return exploration;
+    // The posterior mean of the noise variance under a normal-inverse-gamma prior with a0 = 1,
+    // b0 = exploration^2: the residual sum of squares, sum w g^2 - b . theta, shrunk towards
+    // exploration^2 by two pulls' worth.
+    const double residual = std::max(0.0, gain_squares - fitted_squares());
+    const double weight = a[at(0, 0)] - kRidge;
+    return std::sqrt((2.0 * exploration * exploration + residual) / (2.0 + weight));
 }
 
 void ContextualStrategy::ArmModel::learn(const Vector& x, double gain, double new_work, double memory) {
@@ -76,10 +86,11 @@ void ContextualStrategy::ArmModel::learn(const Vector& x, double gain, double ne
         a[at(i, i)] += (1.0 - memory) * kRidge;
         b[static_cast<std::size_t>(i)] = memory * b[static_cast<std::size_t>(i)] + gain * x[static_cast<std::size_t>(i)];
     }
+    gain_squares = memory * gain_squares + gain * gain;
     refresh();
 }
 
-void ContextualStrategy::ArmModel::start_from(const ContextualArmPrior& prior, double weight) {
+void ContextualStrategy::ArmModel::start_from(const ContextualArmPrior& prior, double weight, double prior_noise) {
     const double scale = prior.pulls > weight ? weight / prior.pulls : 1.0;
     for (int i = 0; i < kF; ++i) {
         for (int j = 0; j < kF; ++j) a[at(i, j)] = scale * prior.evidence[at(i, j)] + (i == j ? kRidge : 0.0);
@@ -87,6 +98,15 @@ void ContextualStrategy::ArmModel::start_from(const ContextualArmPrior& prior, d
     }
     prior_relative_work = prior.relative_work;
     refresh();
+    // A prior saved before gain squares were kept: its residuals count as of the fixed noise.
+    gain_squares = prior.gain_squares ? scale * *prior.gain_squares
+                                      : fitted_squares() + scale * prior.pulls * prior_noise * prior_noise;
+}
+
+double ContextualStrategy::ArmModel::fitted_squares() const {
+    double sum = 0.0;
+    for (int i = 0; i < kF; ++i) sum += b[static_cast<std::size_t>(i)] * theta[static_cast<std::size_t>(i)];
+    return sum;
 }
 
 ContextualArmPrior ContextualStrategy::ArmModel::as_prior(std::string name, double mean_work) const {
@@ -98,6 +118,7 @@ ContextualArmPrior ContextualStrategy::ArmModel::as_prior(std::string name, doub
         for (int j = 0; j < kF; ++j) prior.evidence[at(i, j)] = a[at(i, j)] - (i == j ? kRidge : 0.0);
         prior.gain[static_cast<std::size_t>(i)] = b[static_cast<std::size_t>(i)];
     }
+    prior.gain_squares = gain_squares;
     return prior;
 }
 
@@ -105,6 +126,7 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
     : map_(MapIdentity::of(context.instance.grid(), "")),
       sizes_(context.options.integers("contextual-sizes")),
       exploration_(context.options.real("contextual-exploration")),
+      estimated_noise_(context.options.text("contextual-noise") == "estimated"),
       memory_(context.options.real("contextual-memory")) {
     for (const std::string_view name : context.options.names("contextual-heuristics")) {
         // Every choice of the option is a registry row, made from the options declared above.
@@ -136,7 +158,7 @@ Result<std::unique_ptr<NeighborhoodStrategy>> ContextualStrategy::make(const Str
                                  "' is not one of this run's (contextual-heuristics x contextual-sizes)");
         }
         // A weight of 0 checks the prior but leaves the pairs as without one.
-        if (weight > 0.0) strategy->models_[static_cast<std::size_t>(found - strategy->names_.begin())].start_from(arm, weight);
+        if (weight > 0.0) strategy->models_[static_cast<std::size_t>(found - strategy->names_.begin())].start_from(arm, weight, strategy->exploration_);
     }
     return std::unique_ptr<NeighborhoodStrategy>(std::move(strategy));
 }
@@ -167,7 +189,7 @@ int ContextualStrategy::choose_arm(const SearchView& view, Rng& rng) {
     context_ = {1.0, delay_ / initial_delay_, delayed_share_};
     double best = -1e300;
     for (int arm = 0; arm < static_cast<int>(models_.size()); ++arm) {
-        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, exploration_, rng);
+        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, exploration_, estimated_noise_, rng);
         if (rate > best) {  // the first maximum wins
             best = rate;
             arm_ = arm;

@@ -24,22 +24,28 @@ public:
     /// Context features: bias, remaining delay share, delayed-agent share.
     static constexpr int kFeatures = kContextFeatures;
     /// Its options: contextual-heuristics, contextual-sizes, contextual-exploration,
-    /// contextual-memory, its prior (model, contextual-prior-weight), and those of its walks and
-    /// of TACKLE's start agents.
+    /// contextual-memory, its prior (model, contextual-prior-weight), contextual-noise, and those
+    /// of its walks and of TACKLE's start agents.
     static constexpr std::string_view kHeuristicNames[] = {"random-walk", "random-walk-prob", "intersection", "random",
                                                             "tackle"};
+    static constexpr std::string_view kNoiseNames[] = {"fixed", "estimated"};
     static constexpr OptionSpec kOptions[] = {
         {"contextual-heuristics", OptionType::kChoiceList, "random-walk,random-walk-prob,tackle",
          "Contextual: the destroy heuristics paired with each size", 0.0, 0.0, false, false, kHeuristicNames},
         {"contextual-sizes", OptionType::kIntegerList, "4,8,16,32",
          "Contextual: the neighborhood sizes paired with each heuristic", 2.0, 1e6},
         {"contextual-exploration", OptionType::kReal, "0.1",
-         "Contextual: scale of the posterior a pair's score is drawn from (0: greedy)", 0.0, 100.0},
+         "Contextual: the gain's noise scale v, or its prior with contextual-noise estimated (0 with fixed: greedy)",
+         0.0, 100.0},
         {"contextual-memory", OptionType::kReal, "0.99",
          "Contextual: weight each pair's past evidence keeps at each of its pulls (1: never forget)", 0.0, 1.0},
         kModelOptionSpec,  // optional here: a prior
         {"contextual-prior-weight", OptionType::kReal, "100",
          "Contextual: the most pulls of evidence a pair's prior counts for (0: the prior is checked, not used)", 0.0, 1e15},
+        {"contextual-noise", OptionType::kChoice, "estimated",
+         "Contextual: the gain's noise scale: estimated per pair from its residuals (contextual-exploration its prior) "
+         "or fixed (contextual-exploration)",
+         0.0, 0.0, false, false, kNoiseNames},
         kWalkConflictsOption,
         RandomWalkProbStrategy::kOptions[1],
         kTopKOption,
@@ -71,6 +77,10 @@ public:
     void learn(double gain, double work = 0.0);
     /// The heuristic of the pairs `index` * (number of sizes) onwards (for tests).
     const NeighborhoodStrategy& heuristic(int index) const { return *heuristics_[static_cast<std::size_t>(index)]; }
+    /// The noise scale v that pair `arm`'s draws use now (for tests).
+    double noise_scale(int arm) const {
+        return models_[static_cast<std::size_t>(arm)].noise_scale(exploration_, estimated_noise_);
+    }
     /// The context of the last choice (for tests).
     const std::array<double, kFeatures>& last_context() const { return context_; }
 
@@ -88,15 +98,22 @@ private:
         Vector theta{};
         double work = 0.0;  // running average of its iterations' work (0: not tried yet)
         double prior_relative_work = 0.0;  // its work over the average, from a prior (0: none)
+        double gain_squares = 0.0;  // sum of w g^2, for the noise estimate
 
         ArmModel();
         // A draw of the arm's gain per unit of work at context `x`, relative to `mean_work`.
-        double sample_rate(const Vector& x, double mean_work, double exploration, Rng& rng) const;
+        double sample_rate(const Vector& x, double mean_work, double exploration, bool estimated_noise,
+                           Rng& rng) const;
+        // v: `exploration`, or the noise estimated from the residuals with it as the prior's scale.
+        double noise_scale(double exploration, bool estimated) const;
         // Adds the evidence (x, gain, work); old evidence keeps weight `memory`.
         void learn(const Vector& x, double gain, double work, double memory);
         void refresh();
-        // Replaces the evidence by `prior`'s, scaled down to at most `weight` pulls.
-        void start_from(const ContextualArmPrior& prior, double weight);
+        // Replaces the evidence by `prior`'s, scaled down to at most `weight` pulls; a prior
+        // without gain squares counts as of noise scale `prior_noise`.
+        void start_from(const ContextualArmPrior& prior, double weight, double prior_noise);
+        // b . theta: the part of the sum of w g^2 that the regression explains.
+        double fitted_squares() const;
         // The evidence as a prior, the work relative to `mean_work`.
         ContextualArmPrior as_prior(std::string name, double mean_work) const;
     };
@@ -108,6 +125,7 @@ private:
     std::vector<std::string_view> heuristic_names_;  // their registry names
     std::vector<int> sizes_;
     double exploration_;
+    bool estimated_noise_;
     double memory_;
     std::vector<ArmModel> models_;  // one per (heuristic, size), heuristic-major
     std::vector<std::string> names_;

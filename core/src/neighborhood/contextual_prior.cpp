@@ -87,6 +87,13 @@ Result<ContextualPrior> parse_contextual_prior(std::string_view text) {
         arm.relative_work = reader.real("relative_work");
         read_numbers(reader, "evidence", arm.evidence);
         read_numbers(reader, "gain", arm.gain);
+        if (const json::Value* squares = item.find("gain_squares"); squares != nullptr && reader.ok()) {
+            if (squares->kind != json::Value::Kind::kNumber || !(squares->number >= 0.0 && std::isfinite(squares->number))) {
+                reader.fail("\"gain_squares\" must be a finite number >= 0");
+            } else {
+                arm.gain_squares = squares->number;
+            }
+        }
         if (reader.ok() && !(arm.pulls >= 0.0 && std::isfinite(arm.pulls))) reader.fail("\"pulls\" must be a finite number >= 0");
         if (reader.ok() && !(arm.relative_work >= 0.0 && std::isfinite(arm.relative_work))) {
             reader.fail("\"relative_work\" must be a finite number >= 0");
@@ -115,7 +122,8 @@ std::string write_contextual_prior(const ContextualPrior& prior) {
         out += std::string(i ? "," : "") + "\n    {\"name\": " + json::quote(arm.name) +
                ", \"pulls\": " + model_json::number_text(arm.pulls) +
                ", \"relative_work\": " + model_json::number_text(arm.relative_work) +
-               ",\n     \"evidence\": " + numbers_text(arm.evidence) + ",\n     \"gain\": " + numbers_text(arm.gain) + "}";
+               ",\n     \"evidence\": " + numbers_text(arm.evidence) + ",\n     \"gain\": " + numbers_text(arm.gain) +
+               (arm.gain_squares ? ", \"gain_squares\": " + model_json::number_text(*arm.gain_squares) : std::string()) + "}";
     }
     out += "\n  ]\n}\n";
     return out;

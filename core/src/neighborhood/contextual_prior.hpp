@@ -4,6 +4,7 @@
 // the strategy's "model" option reads it back (README, "The contextual bandit").
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,8 @@ struct ContextualArmPrior {
     double relative_work = 0.0;
     std::array<double, kContextFeatures * kContextFeatures> evidence{};  ///< sum of w x x^T
     std::array<double, kContextFeatures> gain{};                         ///< sum of w g x
+    /// Sum of w g^2, for the noise estimate; absent from priors saved before it was kept.
+    std::optional<double> gain_squares;
 };
 
 /// The evidence of every pair, and the map it was gathered on.
