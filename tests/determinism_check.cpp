@@ -30,7 +30,8 @@ struct Pin {
 };
 
 // "init/<solver>": the initial solution on the mild instance ("init-crowded/<solver>" on the
-// crowded one, where LNS2 must repair); "strategy/<name>": 300 iterations from the PP solution;
+// crowded one, where LNS2 must repair); "strategy/<name>": 300 iterations from the PP solution
+// ("strategy/contextual/fixed-noise": with --contextual-noise fixed);
 // "replan/<name>": 100 random-walk iterations with M = 6 from it; "profile/<profile>/<replan>":
 // 100 iterations of the profile's default strategy from it.
 constexpr Pin kPins[] = {
@@ -51,6 +52,7 @@ constexpr Pin kPins[] = {
     {"strategy/address", 0xd8e0c866f0321c38ULL},
     {"strategy/tackle", 0x017c4bb64ef72b8eULL},
     {"strategy/contextual", 0xd03df9ab121b867eULL},
+    {"strategy/contextual/fixed-noise", 0x146d53b325f5ff5aULL},  // contextual's pin before the estimated noise
     {"strategy/svm", 0x371a02b5106d8156ULL},
     {"strategy/ori-svm", 0x13aa3d686e345da9ULL},
     {"replan/pp", 0x8b40efd34f9dc54cULL},
@@ -64,7 +66,7 @@ int failures = 0;
 void check(std::string_view run, const Instance& instance, const Solution& solution) {
     const Violation v = validate_solution(instance, solution);
     const auto hash = static_cast<unsigned long long>(solution_hash(solution));
-    std::printf("%-28s sum_of_costs=%-7lld hash=%016llx valid=%s\n", std::string(run).c_str(),
+    std::printf("%-32s sum_of_costs=%-7lld hash=%016llx valid=%s\n", std::string(run).c_str(),
                 static_cast<long long>(sum_of_costs(solution)), hash, v.ok() ? "yes" : v.message.c_str());
     const Pin* pin = nullptr;
     for (const Pin& p : kPins) {
@@ -136,6 +138,12 @@ int main() {
             if (entry.learned && spec.name == kModelOption) options.options.set(spec, entry.name == "ori-svm" ? kCheckOriSvmModel : kCheckSvmModel);
         }
         check("strategy/" + std::string(entry.name), mild, improved(mild, pp, options, clock));
+        if (entry.name == "contextual") {
+            for (const OptionSpec& spec : entry.options) {
+                if (spec.name == "contextual-noise") options.options.set(spec, "fixed");
+            }
+            check("strategy/contextual/fixed-noise", mild, improved(mild, pp, options, clock));
+        }
     }
     for (const ReplannerEntry& entry : replanner_registry()) {
         LnsOptions options;

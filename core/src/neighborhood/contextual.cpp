@@ -45,8 +45,7 @@ void ContextualStrategy::ArmModel::refresh() {
     }
 }
 
-double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_work, double exploration,
-                                                 bool estimated_noise, Rng& rng) const {
+double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_work, Rng& rng) const {
     // Linear Thompson sampling draws theta ~ N(theta_hat, v^2 A^-1); with one model per arm,
     // theta . x is then N(theta_hat . x, v^2 x^T A^-1 x), so one normal draw per arm suffices.
     double mean = 0.0;
@@ -63,17 +62,20 @@ double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_wo
     const double relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work
                                  : prior_relative_work > 0.0  ? prior_relative_work
                                                               : 1.0;
-    return (mean + noise_scale(exploration, estimated_noise) * std::sqrt(width) * sample_normal(rng)) / relative_work;
+    return (mean + noise * std::sqrt(width) * sample_normal(rng)) / relative_work;
 }
 
-double ContextualStrategy::ArmModel::noise_scale(double exploration, bool estimated) const {
-    if (!estimated) return exploration;
-    // The posterior mean of the noise variance under a normal-inverse-gamma prior with a0 = 1,
-    // b0 = exploration^2: the residual sum of squares, sum w g^2 - b . theta, shrunk towards
-    // exploration^2 by two pulls' worth.
+void ContextualStrategy::ArmModel::refresh_noise(double exploration, bool estimated) {
+    if (!estimated) {
+        noise = exploration;
+        return;
+    }
+    // The posterior mean of the noise variance under a normal-inverse-gamma prior with a0 = 2,
+    // b0 = exploration^2 (whose mean is exploration^2): the residual sum of squares,
+    // sum w g^2 - b . theta, over the pulls' weight, shrunk towards exploration^2 by two pulls.
     const double residual = std::max(0.0, gain_squares - fitted_squares());
     const double weight = a[at(0, 0)] - kRidge;
-    return std::sqrt((2.0 * exploration * exploration + residual) / (2.0 + weight));
+    noise = std::sqrt((2.0 * exploration * exploration + residual) / (2.0 + weight));
 }
 
 void ContextualStrategy::ArmModel::learn(const Vector& x, double gain, double new_work, double memory) {
@@ -138,6 +140,7 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
         for (const int size : sizes_) names_.push_back(std::string(entry.name) + "/" + std::to_string(size));
     }
     models_.resize(names_.size());
+    for (ArmModel& model : models_) model.refresh_noise(exploration_, estimated_noise_);
     choices_.assign(names_.size(), 0);
 }
 
@@ -158,7 +161,11 @@ Result<std::unique_ptr<NeighborhoodStrategy>> ContextualStrategy::make(const Str
                                  "' is not one of this run's (contextual-heuristics x contextual-sizes)");
         }
         // A weight of 0 checks the prior but leaves the pairs as without one.
-        if (weight > 0.0) strategy->models_[static_cast<std::size_t>(found - strategy->names_.begin())].start_from(arm, weight, strategy->exploration_);
+        if (weight > 0.0) {
+            ArmModel& model = strategy->models_[static_cast<std::size_t>(found - strategy->names_.begin())];
+            model.start_from(arm, weight, strategy->exploration_);
+            model.refresh_noise(strategy->exploration_, strategy->estimated_noise_);
+        }
     }
     return std::unique_ptr<NeighborhoodStrategy>(std::move(strategy));
 }
@@ -189,7 +196,7 @@ int ContextualStrategy::choose_arm(const SearchView& view, Rng& rng) {
     context_ = {1.0, delay_ / initial_delay_, delayed_share_};
     double best = -1e300;
     for (int arm = 0; arm < static_cast<int>(models_.size()); ++arm) {
-        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, exploration_, estimated_noise_, rng);
+        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, rng);
         if (rate > best) {  // the first maximum wins
             best = rate;
             arm_ = arm;
@@ -237,7 +244,9 @@ void ContextualStrategy::observe(const NeighborhoodOutcome& outcome) {
 
 void ContextualStrategy::learn(double gain, double work) {
     if (work > 0.0) mean_work_ = mean_work_ == 0.0 ? work : (1.0 - kAverageWeight) * mean_work_ + kAverageWeight * work;
-    models_[static_cast<std::size_t>(arm_)].learn(context_, gain, work, memory_);
+    ArmModel& model = models_[static_cast<std::size_t>(arm_)];
+    model.learn(context_, gain, work, memory_);
+    model.refresh_noise(exploration_, estimated_noise_);
 }
 
 }  // namespace lnslab

@@ -78,9 +78,7 @@ public:
     /// The heuristic of the pairs `index` * (number of sizes) onwards (for tests).
     const NeighborhoodStrategy& heuristic(int index) const { return *heuristics_[static_cast<std::size_t>(index)]; }
     /// The noise scale v that pair `arm`'s draws use now (for tests).
-    double noise_scale(int arm) const {
-        return models_[static_cast<std::size_t>(arm)].noise_scale(exploration_, estimated_noise_);
-    }
+    double noise_scale(int arm) const { return models_[static_cast<std::size_t>(arm)].noise; }
     /// The context of the last choice (for tests).
     const std::array<double, kFeatures>& last_context() const { return context_; }
 
@@ -99,13 +97,14 @@ private:
         double work = 0.0;  // running average of its iterations' work (0: not tried yet)
         double prior_relative_work = 0.0;  // its work over the average, from a prior (0: none)
         double gain_squares = 0.0;  // sum of w g^2, for the noise estimate
+        double noise = 0.0;         // v, the scale of its draws' noise
 
         ArmModel();
         // A draw of the arm's gain per unit of work at context `x`, relative to `mean_work`.
-        double sample_rate(const Vector& x, double mean_work, double exploration, bool estimated_noise,
-                           Rng& rng) const;
-        // v: `exploration`, or the noise estimated from the residuals with it as the prior's scale.
-        double noise_scale(double exploration, bool estimated) const;
+        double sample_rate(const Vector& x, double mean_work, Rng& rng) const;
+        // Sets `noise` to `exploration`, or to the noise estimated from the residuals with it as
+        // the prior's scale; called whenever the evidence changes, so a choice only reads it.
+        void refresh_noise(double exploration, bool estimated);
         // Adds the evidence (x, gain, work); old evidence keeps weight `memory`.
         void learn(const Vector& x, double gain, double work, double memory);
         void refresh();
