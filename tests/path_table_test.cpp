@@ -114,7 +114,7 @@ TEST(PathTable, FreeSpansSkipOccupiedRuns) {
 }
 
 TEST(PathTable, ManyInsertsAndRemovesKeepTheIndexConsistent) {
-    // Exercises hash growth and backward-shift deletion with interleaved operations.
+    // Interleaved inserts and removes over many vertices, some of them with long visit lists.
     PathTable table(3000);
     std::vector<Path> paths;
     for (int a = 0; a < 200; ++a) {
@@ -212,6 +212,28 @@ TEST(PathTable, BusyVerticesMatchABruteForceModel) {
                 }
             }
         }
+    }
+}
+
+// clear() empties a table whose long lists live in blocks, and the blocks serve the next paths.
+TEST(PathTable, ClearedTableServesNewPaths) {
+    PathTable table(64);
+    for (int round = 0; round < 2; ++round) {
+        // Agent a is at vertex 0 at the times t with t % 10 == a, elsewhere at its own vertex
+        // 1 + a, and parks at 20 + a: vertex 0's list (30 visits) outgrows two blocks.
+        for (int a = 0; a < 10; ++a) {
+            Path p;
+            for (int t = 0; t < 30; ++t) p.push_back(t % 10 == a ? 0 : 1 + a);
+            p.push_back(20 + a);
+            table.insert(a, p);
+        }
+        for (int t = 0; t < 30; ++t) ASSERT_EQ(table.occupant(0, t), t % 10) << round << " " << t;
+        EXPECT_EQ(table.last_visit(0), 29);
+        table.clear();
+        EXPECT_EQ(table.entry_count(), 0u);
+        for (int t = 0; t < 30; ++t) ASSERT_EQ(table.occupant(0, t), kNoAgent) << round << " " << t;
+        EXPECT_EQ(table.last_visit(0), -1);
+        EXPECT_EQ(table.parked_agent(20), kNoAgent);
     }
 }
 

@@ -14,38 +14,55 @@ PathTable::Slot& PathTable::writable_slot(int v) {
     return page[static_cast<std::size_t>(v) & (kPageSize - 1)];
 }
 
+std::int32_t PathTable::allocate_block(int capacity_class) {
+    assert(capacity_class < kBlockClasses);
+    std::vector<std::int32_t>& free = free_blocks_[static_cast<std::size_t>(capacity_class)];
+    if (!free.empty()) {
+        const std::int32_t block = free.back();
+        free.pop_back();
+        return block;
+    }
+    const auto block = static_cast<std::int32_t>(arena_.size() + 1);
+    arena_.resize(arena_.size() + 1 + (static_cast<std::size_t>(kMinBlock) << capacity_class));
+    arena_[static_cast<std::size_t>(block) - 1].time = capacity_class;
+    return block;
+}
+
+void PathTable::free_block(std::int32_t block) {
+    const int capacity_class = arena_[static_cast<std::size_t>(block) - 1].time;
+    free_blocks_[static_cast<std::size_t>(capacity_class)].push_back(block);
+}
+
 void PathTable::insert_visit(Slot& s, Visit visit) {
     const bool long_list = s.count >= kInlineVisits;  // where the list lives once this visit is in
-    if (s.count == kInlineVisits) {  // the list outgrows the slot: move it to an overflow list
-        if (free_overflow_.empty()) {
-            free_overflow_.push_back(static_cast<std::int32_t>(overflow_.size()));
-            overflow_.emplace_back();
+    if (s.count == kInlineVisits) {  // the list outgrows the slot: move it to a block
+        const std::int32_t block = allocate_block(0);
+        std::copy(s.inline_visits, s.inline_visits + kInlineVisits, arena_.data() + block);
+        s.overflow = block;
+    } else if (long_list) {
+        const int capacity_class = arena_[static_cast<std::size_t>(s.overflow) - 1].time;
+        if (s.count == (kMinBlock << capacity_class)) {  // the block is full: move to one twice as large
+            const std::int32_t block = allocate_block(capacity_class + 1);
+            std::copy(long_visits(s), long_visits(s) + s.count, arena_.data() + block);
+            free_block(s.overflow);
+            s.overflow = block;
         }
-        s.overflow = free_overflow_.back();
-        free_overflow_.pop_back();
-        overflow_[static_cast<std::size_t>(s.overflow)].assign(s.inline_visits, s.inline_visits + kInlineVisits);
     }
-    std::vector<Visit>* overflow = long_list ? &overflow_[static_cast<std::size_t>(s.overflow)] : nullptr;
-    Visit* list = long_list ? overflow->data() : s.inline_visits;
+    Visit* list = long_list ? long_visits(s) : s.inline_visits;
     // Paths mostly arrive in time order per vertex, so the insertion point is usually the end.
     Visit* end = list + s.count;
     Visit* at = end;
     if (s.count > 0 && end[-1].time > visit.time) {
         at = std::upper_bound(list, end, visit.time, [](int value, const Visit& v) { return value < v.time; });
     }
-    const auto position = at - list;
+    std::copy_backward(at, end, end + 1);
+    *at = visit;
     ++s.count;
-    if (long_list) {
-        overflow->insert(overflow->begin() + position, visit);
-        refresh_sample_times(s, static_cast<int>(position), s.count - 1);
-    } else {
-        std::copy_backward(at, end, end + 1);
-        *at = visit;
-    }
+    if (long_list) refresh_sample_times(s, static_cast<int>(at - list), s.count - 1);
 }
 
 void PathTable::refresh_sample_times(Slot& s, int changed_from, int old_count) {
-    const Visit* list = overflow_[static_cast<std::size_t>(s.overflow)].data();
+    const Visit* list = long_visits(s);
     const int stride = sample_stride(s.count);
     // Samples before the changed position still hold unless the stride changed (or the list has
     // just moved out of the slot, where the samples are new).
@@ -60,12 +77,11 @@ void PathTable::erase_visit(Slot& s, int position) {
         --s.count;
         return;
     }
-    std::vector<Visit>& list = overflow_[static_cast<std::size_t>(s.overflow)];
-    list.erase(list.begin() + position);
+    Visit* list = long_visits(s);
+    std::copy(list + position + 1, list + s.count, list + position);
     if (--s.count == kInlineVisits) {  // short again: back into the slot
-        std::copy(list.begin(), list.end(), s.inline_visits);
-        list.clear();
-        free_overflow_.push_back(s.overflow);
+        std::copy(list, list + kInlineVisits, s.inline_visits);
+        free_block(s.overflow);
         s.overflow = -1;
     } else {
         refresh_sample_times(s, position, s.count + 1);
@@ -111,9 +127,8 @@ void PathTable::remove(int agent, std::span<const std::int32_t> path) {
 
 void PathTable::clear() {
     for (auto& page : pages_) std::fill(page.begin(), page.end(), Slot{});
-    for (auto& list : overflow_) list.clear();
-    free_overflow_.clear();
-    for (std::size_t i = overflow_.size(); i-- > 0;) free_overflow_.push_back(static_cast<std::int32_t>(i));
+    arena_.clear();  // keeps its capacity for the paths to come
+    for (auto& free : free_blocks_) free.clear();
     moving_steps_ = 0;
 }
 

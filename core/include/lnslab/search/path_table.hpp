@@ -4,6 +4,7 @@
 /// t, where agents park at their goals for good, and the free time intervals of each vertex that
 /// SIPP searches over.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -98,7 +99,8 @@ private:
     };
     static constexpr int kInlineVisits = 6;
     // Everything a query of one vertex reads, in one cache line: its parking and, while they are
-    // few (most vertices), its visits sorted by time; longer lists live in overflow_[overflow].
+    // few (most vertices), its visits sorted by time; longer lists live in a block of arena_
+    // starting at `overflow`.
     struct alignas(64) Slot {
         std::int32_t parked_from = kForever;
         std::int32_t parked_agent = kNoAgent;
@@ -124,8 +126,9 @@ private:
     }
     Slot& writable_slot(int v);
     const Visit* visits(const Slot& s) const {
-        return s.count <= kInlineVisits ? s.inline_visits : overflow_[static_cast<std::size_t>(s.overflow)].data();
+        return s.count <= kInlineVisits ? s.inline_visits : arena_.data() + s.overflow;
     }
+    Visit* long_visits(const Slot& s) { return arena_.data() + s.overflow; }
     // The first visit with time `t` in `s`'s list (the lowest position among sharers), or kNoAgent.
     int visitor_at(const Slot& s, int t) const {
         const Visit* it = first_visit_from(s, t);
@@ -139,10 +142,19 @@ private:
     // held `old_count` visits.
     void refresh_sample_times(Slot& s, int changed_from, int old_count);
     void erase_visit(Slot& s, int position);
+    // Long lists live in blocks of arena_ whose capacities are kMinBlock << class; the entry just
+    // before a block holds its class. One flat array: a query reaches a long list from its slot
+    // with no vector header in between (that load was a fifth of SIPP's cache misses).
+    static constexpr int kMinBlock = 8;
+    static constexpr int kBlockClasses = 27;
+    // The offset in arena_ of a free block of `capacity_class`, growing arena_ if none is free
+    // (pointers into arena_ are invalid after this).
+    std::int32_t allocate_block(int capacity_class);
+    void free_block(std::int32_t block);
 
     std::vector<std::vector<Slot>> pages_;
-    std::vector<std::vector<Visit>> overflow_;   // long visit lists; kept when freed, for reuse
-    std::vector<std::int32_t> free_overflow_;  // overflow_ entries not in use
+    std::vector<Visit> arena_;                                     // the blocks of long visit lists
+    std::array<std::vector<std::int32_t>, kBlockClasses> free_blocks_;  // per class, blocks not in use
     Slot empty_slot_;
     int cell_count_ = 0;
     std::size_t moving_steps_ = 0;
