@@ -169,15 +169,12 @@ inline const PathTable::Visit* PathTable::first_visit_from(const Slot& s, int t)
         while (it != end && it->time < t) ++it;
         return it;
     }
-    // The samples narrow the search to one stride of the list: below = samples before t, found
-    // by a branchless binary search over the sorted samples (counting all twelve cost a third of
-    // the instructions of SIPP's span queries).
-    static_assert(kSampleTimes == 12, "the search below takes steps of 8, 4, 2 and 1");
+    // The samples narrow the search to one stride of the list: below = samples before t. Counted
+    // over all twelve, which compiles to a few vector compares and no branch: a binary search's
+    // data-dependent branches were a seventh of all mispredicted branches (cachegrind).
     const std::int32_t* samples = s.sample_times;
-    int below = samples[7] < t ? 8 : 0;
-    below += samples[below + 3] < t ? 4 : 0;  // below + 3 is 3 or 11: always a sample
-    below += below + 1 < kSampleTimes && samples[below + 1] < t ? 2 : 0;
-    below += below < kSampleTimes && samples[below] < t ? 1 : 0;
+    int below = 0;
+    for (int i = 0; i < kSampleTimes; ++i) below += samples[i] < t ? 1 : 0;
     if (below == 0) return it;
     const int stride = sample_stride(s.count);
     const Visit* end = it + std::min(below * stride, static_cast<int>(s.count));
