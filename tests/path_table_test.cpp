@@ -114,7 +114,7 @@ TEST(PathTable, FreeSpansSkipOccupiedRuns) {
 }
 
 TEST(PathTable, ManyInsertsAndRemovesKeepTheIndexConsistent) {
-    // Interleaved inserts and removes over many vertices, some of them with long visit lists.
+    // Interleaved inserts and removes over many vertices.
     PathTable table(3000);
     std::vector<Path> paths;
     for (int a = 0; a < 200; ++a) {
@@ -215,7 +215,7 @@ TEST(PathTable, BusyVerticesMatchABruteForceModel) {
     }
 }
 
-// clear() empties a table whose long lists live in blocks, and the blocks serve the next paths.
+// clear() empties a table whose long lists live in blocks, and the arena's storage serves the next paths.
 TEST(PathTable, ClearedTableServesNewPaths) {
     PathTable table(64);
     for (int round = 0; round < 2; ++round) {

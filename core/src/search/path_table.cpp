@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 
 namespace lnslab {
 
@@ -22,8 +23,10 @@ std::int32_t PathTable::allocate_block(int capacity_class) {
         free.pop_back();
         return block;
     }
+    const std::size_t capacity = static_cast<std::size_t>(kMinBlock) << capacity_class;
+    assert(arena_.size() + 1 + capacity <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()));
     const auto block = static_cast<std::int32_t>(arena_.size() + 1);
-    arena_.resize(arena_.size() + 1 + (static_cast<std::size_t>(kMinBlock) << capacity_class));
+    arena_.resize(arena_.size() + 1 + capacity);
     arena_[static_cast<std::size_t>(block) - 1].time = capacity_class;
     return block;
 }

@@ -4,6 +4,7 @@
 /// t, where agents park at their goals for good, and the free time intervals of each vertex that
 /// SIPP searches over.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -144,7 +145,8 @@ private:
     void erase_visit(Slot& s, int position);
     // Long lists live in blocks of arena_ whose capacities are kMinBlock << class; the entry just
     // before a block holds its class. One flat array: a query reaches a long list from its slot
-    // with no vector header in between (that load was a fifth of SIPP's cache misses).
+    // with no vector header in between (that load was about a fifth of the process's D1 misses,
+    // cachegrind). 27 classes reach 8 << 26 visits, past what int32 offsets can address anyway.
     static constexpr int kMinBlock = 8;
     static constexpr int kBlockClasses = 27;
     // The offset in arena_ of a free block of `capacity_class`, growing arena_ if none is free
