@@ -32,8 +32,7 @@ std::int32_t PathTable::allocate_block(int capacity_class) {
 }
 
 void PathTable::free_block(std::int32_t block) {
-    const int capacity_class = arena_[static_cast<std::size_t>(block) - 1].time;
-    free_blocks_[static_cast<std::size_t>(capacity_class)].push_back(block);
+    free_blocks_[static_cast<std::size_t>(block_class(block))].push_back(block);
 }
 
 void PathTable::insert_visit(Slot& s, Visit visit) {
@@ -43,7 +42,7 @@ void PathTable::insert_visit(Slot& s, Visit visit) {
         std::copy(s.inline_visits, s.inline_visits + kInlineVisits, arena_.data() + block);
         s.overflow = block;
     } else if (long_list) {
-        const int capacity_class = arena_[static_cast<std::size_t>(s.overflow) - 1].time;
+        const int capacity_class = block_class(s.overflow);
         if (s.count == (kMinBlock << capacity_class)) {  // the block is full: move to one twice as large
             const std::int32_t block = allocate_block(capacity_class + 1);
             std::copy(long_visits(s), long_visits(s) + s.count, arena_.data() + block);

@@ -153,6 +153,8 @@ private:
     // (pointers into arena_ are invalid after this).
     std::int32_t allocate_block(int capacity_class);
     void free_block(std::int32_t block);
+    // The size class of `block`, kept in the entry before it.
+    int block_class(std::int32_t block) const { return arena_[static_cast<std::size_t>(block) - 1].time; }
 
     std::vector<std::vector<Slot>> pages_;
     std::vector<Visit> arena_;                                     // the blocks of long visit lists
