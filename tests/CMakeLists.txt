@@ -40,9 +40,10 @@ add_executable(lnslab_tests
   nns_test.cpp
   parameters_test.cpp
   path_table_test.cpp
-  pbs_test.cpp
   paths_format_test.cpp
+  pbs_test.cpp
   prioritized_planning_test.cpp
+  prioritized_replanner_test.cpp
   rng_test.cpp
   cpu_clock_test.cpp
   scenario_format_test.cpp

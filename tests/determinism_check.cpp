@@ -51,8 +51,8 @@ constexpr Pin kPins[] = {
     {"strategy/uni-bandit", 0xba077f30b7fb8f33ULL},
     {"strategy/address", 0xd8e0c866f0321c38ULL},
     {"strategy/tackle", 0x017c4bb64ef72b8eULL},
-    {"strategy/contextual", 0xd03df9ab121b867eULL},
-    {"strategy/contextual/fixed-noise", 0x146d53b325f5ff5aULL},  // contextual's pin before the estimated noise
+    {"strategy/contextual", 0x71506733014b5680ULL},
+    {"strategy/contextual/fixed-noise", 0x84f6d9268887d7ebULL},
     {"strategy/svm", 0x371a02b5106d8156ULL},
     {"strategy/ori-svm", 0x13aa3d686e345da9ULL},
     {"replan/pp", 0x8b40efd34f9dc54cULL},

@@ -108,6 +108,13 @@ void expect_sipp_matches_astar(std::uint64_t seed, int max_side, int max_fixed, 
             ASSERT_FALSE(plan_space_time_astar(scene->instance, scene->agent, scene->table, cost - 1, reference));
             ASSERT_TRUE(sipp.plan(scene->agent, scene->table, cost, fast));
             ASSERT_TRUE(plan_space_time_astar(scene->instance, scene->agent, scene->table, cost, reference));
+            // Giving up above the cost changes nothing; giving up below it fails.
+            Path given_up;
+            ASSERT_TRUE(sipp.plan(scene->agent, scene->table, kForever, given_up, cost));
+            Path unbounded;
+            ASSERT_TRUE(sipp.plan(scene->agent, scene->table, kForever, unbounded));
+            ASSERT_EQ(given_up, unbounded) << "seed " << seed << " scene " << compared;
+            ASSERT_FALSE(sipp.plan(scene->agent, scene->table, kForever, given_up, cost - 1));
         }
     }
     EXPECT_GT(solved, scenes / 2);

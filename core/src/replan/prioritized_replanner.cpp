@@ -10,6 +10,18 @@ namespace lnslab {
 PrioritizedReplanner::PrioritizedReplanner(const Instance& instance, Rng& rng, double time_cap)
     : instance_(instance), rng_(rng), time_cap_(time_cap), sipp_(instance) {}
 
+std::int64_t PrioritizedReplanner::earliest_finishes(std::span<const int> agents, std::size_t from,
+                                                     const PathTable& table) const {
+    std::int64_t sum = 0;
+    for (std::size_t i = from; i < order_.size(); ++i) {
+        const int agent = agents[static_cast<std::size_t>(order_[i])];
+        const int goal = instance_.agent(agent).goal;
+        if (table.parked_from(goal) != kForever) return -1;
+        sum += std::max(instance_.shortest_cost(agent), table.last_visit(goal) + 1);
+    }
+    return sum;
+}
+
 bool PrioritizedReplanner::replan(std::span<const int> agents, std::int64_t cost_limit, PathTable& table,
                                   std::span<Path> new_paths, const Deadline* deadline) {
     order_.resize(agents.size());
@@ -28,9 +40,17 @@ bool PrioritizedReplanner::replan(std::span<const int> agents, std::int64_t cost
         const int agent = agents[k];
         still_needed -= instance_.shortest_cost(agent);
         const std::int64_t bound = cost_limit - planned_cost - still_needed;
-        if (bound < instance_.shortest_cost(agent)) break;
+        // The SIPP bound stays the one from shortest distances (it decides which states the search
+        // generates, hence its ties); the later agents' earliest finishes only make it stop sooner.
+        const std::int64_t rest = earliest_finishes(agents, done + 1, table);
+        if (rest < 0) break;
+        const std::int64_t give_up_above = cost_limit - planned_cost - rest;
+        if (give_up_above < instance_.shortest_cost(agent)) break;
         const int agent_bound = static_cast<int>(std::min<std::int64_t>(bound, kForever - 1));
-        if (!sipp_.plan(agent, table, agent_bound, new_paths[k])) break;
+        if (!sipp_.plan(agent, table, agent_bound, new_paths[k],
+                        static_cast<int>(std::min<std::int64_t>(give_up_above, kForever - 1)))) {
+            break;
+        }
         table.insert(agent, new_paths[k]);
         planned_cost += path_cost(new_paths[k]);
     }

@@ -57,7 +57,7 @@ inline bool Sipp::holds_through(int v, int t, int latest) const {
     return false;
 }
 
-bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& path) {
+bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& path, int give_up_above) {
     ++stats_.calls;
     timed_out_ = false;
     const int start = instance_.agent(agent).start;
@@ -76,7 +76,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
     }
     nodes_.clear();
     const int root_f = std::max(h[start], earliest_finish);
-    if (root_f > cost_upper_bound) return false;
+    if (root_f > std::min(cost_upper_bound, give_up_above)) return false;
     open_.reset(root_f);
     generate(span, start, 0, -1, root_f, h[start]);
 
@@ -84,6 +84,7 @@ bool Sipp::plan(int agent, const PathTable& table, int cost_upper_bound, Path& p
         int popped_arrival;
         int popped;
         open_.pop(popped_arrival, popped);
+        if (open_.popped_f() > give_up_above) return false;
         Node& node = nodes_[static_cast<std::size_t>(popped)];
         if (node.closed || node.arrival != popped_arrival) continue;  // stale entry
         node.closed = true;

@@ -42,8 +42,10 @@ public:
     /// conflicts with every path in `table` and arriving at the goal no earlier than the last
     /// time anyone else passes it. `table` must not hold this agent's own path. On success
     /// writes the trimmed path and returns true; returns false when no path of cost at most
-    /// `cost_upper_bound` exists.
-    bool plan(int agent, const PathTable& table, int cost_upper_bound, Path& path);
+    /// `cost_upper_bound` exists. It also returns false, sooner, once every state left has f above
+    /// `give_up_above`: the search generates the same states for any `give_up_above`, so one that
+    /// finds a path of cost at most `give_up_above` finds the same path without it.
+    bool plan(int agent, const PathTable& table, int cost_upper_bound, Path& path, int give_up_above = kForever);
 
     /// Makes later plan() calls give up (return false) once `deadline` expires; null: never.
     /// The deadline is checked every few thousand expansions.

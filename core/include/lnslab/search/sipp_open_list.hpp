@@ -85,6 +85,9 @@ public:
         node = static_cast<int>(key & 0xFFFFFFFFu);
     }
 
+    /// The f of the entry popped last (the least f left in the list).
+    int popped_f() const { return f_; }
+
 private:
     struct Waiting {
         int h;
