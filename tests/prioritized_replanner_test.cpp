@@ -13,7 +13,7 @@ namespace {
 // limit minus the costs planned so far and the shortest distances of the agents still to plan.
 // Returns whether every agent was planned within the limit; leaves `table` as it was.
 bool replan_by_shortest_distances(const Instance& inst, std::span<const int> agents, std::int64_t limit,
-                                  PathTable& table, Rng& rng, std::vector<Path>& paths, std::int64_t& expansions) {
+                                  PathTable& table, Rng& rng, std::vector<Path>& paths, PlannerStats& stats) {
     std::vector<int> order(agents.size());
     std::iota(order.begin(), order.end(), 0);
     rng.shuffle(std::span<int>(order));
@@ -31,7 +31,7 @@ bool replan_by_shortest_distances(const Instance& inst, std::span<const int> age
         table.insert(agents[k], paths[k]);
         planned += path_cost(paths[k]);
     }
-    expansions = sipp.stats().expansions;
+    stats = sipp.stats();
     for (std::size_t i = 0; i < done; ++i) {
         const auto k = static_cast<std::size_t>(order[i]);
         table.remove(agents[k], paths[k]);
@@ -68,24 +68,29 @@ TEST(PrioritizedReplanner, KeepsAndRejectsWhatTheAbortByShortestDistancesDoes) {
             const std::size_t steps_before = table.entry_count();
             std::vector<Path> expected(agents.size());
             Rng reference_rng(1000 * seed + static_cast<std::uint64_t>(round));
-            std::int64_t reference_expansions = 0;
-            const bool expected_ok =
-                replan_by_shortest_distances(inst, agents, limit, table, reference_rng, expected, reference_expansions);
+            PlannerStats reference;
+            const bool expected_ok = replan_by_shortest_distances(inst, agents, limit, table, reference_rng, expected, reference);
 
             Rng rng(1000 * seed + static_cast<std::uint64_t>(round));
             PrioritizedReplanner replanner(inst, rng);
             std::vector<Path> paths(agents.size());
             const bool ok = replanner.replan(agents, limit, table, paths, nullptr);
             ASSERT_EQ(ok, expected_ok) << "seed " << seed << " round " << round;
+            const PlannerStats& stats = replanner.planner_stats();
+            ASSERT_LE(stats.expansions, reference.expansions) << "seed " << seed << " round " << round;
             if (ok) {
                 ++kept;
+                // The same searches, state for state.
+                ASSERT_EQ(stats.expansions, reference.expansions) << "seed " << seed << " round " << round;
+                ASSERT_EQ(stats.generated, reference.generated) << "seed " << seed << " round " << round;
                 for (std::size_t k = 0; k < agents.size(); ++k) ASSERT_EQ(paths[k], expected[k]) << "seed " << seed;
                 for (std::size_t k = 0; k < agents.size(); ++k) table.remove(agents[k], paths[k]);
             } else {
                 ++rejected;
-                rejected_sooner += replanner.planner_stats().expansions < reference_expansions ? 1 : 0;
+                rejected_sooner += stats.expansions < reference.expansions ? 1 : 0;
             }
             ASSERT_EQ(table.entry_count(), steps_before) << "the table is left as it was given";
+            for (const int a : agents) ASSERT_EQ(table.parked_agent(inst.agent(a).goal), kNoAgent);
         }
     }
     EXPECT_GT(kept, 150);

@@ -15,9 +15,7 @@ std::int64_t PrioritizedReplanner::earliest_finishes(std::span<const int> agents
     std::int64_t sum = 0;
     for (std::size_t i = from; i < order_.size(); ++i) {
         const int agent = agents[static_cast<std::size_t>(order_[i])];
-        const int goal = instance_.agent(agent).goal;
-        if (table.parked_from(goal) != kForever) return -1;
-        sum += std::max(instance_.shortest_cost(agent), table.last_visit(goal) + 1);
+        sum += std::max(instance_.shortest_cost(agent), table.last_visit(instance_.agent(agent).goal) + 1);
     }
     return sum;
 }
@@ -42,9 +40,7 @@ bool PrioritizedReplanner::replan(std::span<const int> agents, std::int64_t cost
         const std::int64_t bound = cost_limit - planned_cost - still_needed;
         // The SIPP bound stays the one from shortest distances (it decides which states the search
         // generates, hence its ties); the later agents' earliest finishes only make it stop sooner.
-        const std::int64_t rest = earliest_finishes(agents, done + 1, table);
-        if (rest < 0) break;
-        const std::int64_t give_up_above = cost_limit - planned_cost - rest;
+        const std::int64_t give_up_above = cost_limit - planned_cost - earliest_finishes(agents, done + 1, table);
         if (give_up_above < instance_.shortest_cost(agent)) break;
         const int agent_bound = static_cast<int>(std::min<std::int64_t>(bound, kForever - 1));
         if (!sipp_.plan(agent, table, agent_bound, new_paths[k],

@@ -18,9 +18,8 @@ namespace lnslab {
 /// meet the cost limit: each agent's SIPP search is bounded by the limit minus the costs planned
 /// so far and the shortest distances of the agents still to plan, which rejects exactly the
 /// neighborhoods the published early abort rejects, only sooner. Sooner still, it stops a search
-/// (or skips it) once the agents still to plan could not finish in time: none finishes before its
-/// goal's last visit, and one whose goal is parked on cannot finish at all. Those checks reject
-/// no neighborhood the bound would keep and change no path.
+/// (or skips it) once the agents still to plan could not finish in time, none finishing before its
+/// goal's last visit + 1: this rejects no neighborhood the bound would keep and changes no path.
 class PrioritizedReplanner final : public Replanner {
 public:
     /// Its option: pp-time-cap.
@@ -40,11 +39,11 @@ public:
     const PlannerStats& planner_stats() const override { return sipp_.stats(); }
 
 private:
-    // A lower bound on the costs of the agents at positions `from`... of order_ against `table`
-    // (each agent's shortest distance, or its goal's last visit + 1 if later), or -1 when one
-    // of their goals is taken by a parked agent. Planning more agents only adds paths to
-    // `table`, so the bound holds until the replan ends.
+    // A lower bound on the costs of the agents at positions `from`... of order_ against `table`:
+    // each agent's shortest distance, or its goal's last visit + 1 if later. Planning more agents
+    // only adds paths to `table`, so the bound holds until the replan ends.
     std::int64_t earliest_finishes(std::span<const int> agents, std::size_t from, const PathTable& table) const;
+
     const Instance& instance_;
     Rng& rng_;
     double time_cap_;

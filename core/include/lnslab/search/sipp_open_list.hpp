@@ -85,7 +85,7 @@ public:
         node = static_cast<int>(key & 0xFFFFFFFFu);
     }
 
-    /// The f of the entry popped last (the least f left in the list).
+    /// The f of the entry popped last: no entry left in the list has a smaller f.
     int popped_f() const { return f_; }
 
 private:
