@@ -27,7 +27,8 @@ bool replan_by_shortest_distances(const Instance& inst, std::span<const int> age
         still_needed -= inst.shortest_cost(agents[k]);
         const std::int64_t bound = limit - planned - still_needed;
         if (bound < inst.shortest_cost(agents[k])) break;
-        if (!sipp.plan(agents[k], table, static_cast<int>(std::min<std::int64_t>(bound, kForever - 1)), paths[k])) break;
+        const int agent_bound = static_cast<int>(std::min<std::int64_t>(bound, kForever - 1));
+        if (!sipp.plan(agents[k], table, agent_bound, paths[k])) break;
         table.insert(agents[k], paths[k]);
         planned += path_cost(paths[k]);
     }
@@ -69,7 +70,8 @@ TEST(PrioritizedReplanner, KeepsAndRejectsWhatTheAbortByShortestDistancesDoes) {
             std::vector<Path> expected(agents.size());
             Rng reference_rng(1000 * seed + static_cast<std::uint64_t>(round));
             PlannerStats reference;
-            const bool expected_ok = replan_by_shortest_distances(inst, agents, limit, table, reference_rng, expected, reference);
+            const bool expected_ok =
+                replan_by_shortest_distances(inst, agents, limit, table, reference_rng, expected, reference);
 
             Rng rng(1000 * seed + static_cast<std::uint64_t>(round));
             PrioritizedReplanner replanner(inst, rng);
