@@ -3,7 +3,7 @@
 # map, $SCENES (default 4) scenarios that `lnslab gen scen --seed <700 + i>` generates at the map's
 # medium agent count (never the benchmark's random-1..25), each solved for $ITERATIONS (default
 # 30000) LNS iterations from its LNS2 solution with --contextual-memory 1 (nothing forgotten) and
-# --contextual-noise fixed (the default when the shipped priors were made, which this reproduces).
+# the bandit's other defaults (its pairs must be those of the runs that use the prior).
 # Each run starts from the evidence of the runs before it (--model, its weight unlimited) and
 # saves the sum (--save-learned), so the last run's file is the prior. Console output goes to
 # maps/models/logs/<map>-contextual.txt. Needs the MovingAI maps ($LNSLAB_MAPS, default ../shared/maps).
@@ -35,7 +35,7 @@ for row in "${benchmark_rows[@]}"; do
     scen="$work/$map-$i.scen"
     "$lnslab" gen scen --map "$maps/$map.map" --agents "$agents" --seed $((700 + i)) --out "$scen" >>"$log"
     "$lnslab" solve --map "$maps/$map.map" --scen "$scen" --agents "$agents" --init lns2 --strategy contextual \
-      --contextual-memory 1 --contextual-noise fixed --contextual-prior-weight 1e15 "${prior[@]}" --max-iterations "$iterations" \
+      --contextual-memory 1 --contextual-prior-weight 1e15 "${prior[@]}" --max-iterations "$iterations" \
       --save-learned "$work/$name-$i.json" >>"$log" 2>&1 </dev/null
     prior=(--model "$work/$name-$i.json")
     grep "^final" "$log" | tail -n 1

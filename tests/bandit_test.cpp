@@ -333,7 +333,7 @@ TEST_F(BanditStrategyTest, ContextualPriorCarriesEvidenceToALaterRun) {
     Result<ContextualPrior> saved = parse_contextual_prior(learned);
     ASSERT_TRUE(saved.is_ok()) << saved.message();
     ASSERT_EQ(saved.value().arms.size(), first.arms().names.size());
-    EXPECT_EQ(saved.value().arms[1].name, "random-walk/8");
+    EXPECT_EQ(saved.value().arms[1].name, "random-walk/16");
     EXPECT_GT(saved.value().arms[1].pulls, 100.0);
 
     const auto make = [&](const std::string& model, const char* weight) {
@@ -377,7 +377,7 @@ TEST_F(BanditStrategyTest, ContextualPriorCarriesEvidenceToALaterRun) {
               "model: the prior's pair 'random-walk/5' is not one of this run's (contextual-heuristics x contextual-sizes)");
     ContextualPrior twice = saved.value();
     twice.arms[1].name = twice.arms[0].name;
-    EXPECT_EQ(make(write_contextual_prior(twice), "100").message(), "model: arms[1]: pair 'random-walk/4' is listed twice");
+    EXPECT_EQ(make(write_contextual_prior(twice), "100").message(), "model: arms[1]: pair 'random-walk/8' is listed twice");
     ContextualPrior unweighted = saved.value();
     unweighted.arms[1].pulls = 0.0;  // would escape the weight cap
     EXPECT_EQ(make(write_contextual_prior(unweighted), "100").message(),

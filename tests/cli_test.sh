@@ -223,7 +223,7 @@ expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --strate
   --contextual-memory 1 --save-learned "$work/prior.json"
 node -e '
 const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
-if (j.format !== "lnslab-contextual-prior" || j.map !== "lnslab-random-32-32-15" || j.arms.length !== 12) throw new Error(JSON.stringify(j).slice(0, 200));
+if (j.format !== "lnslab-contextual-prior" || j.map !== "lnslab-random-32-32-15" || j.arms.length !== 9) throw new Error(JSON.stringify(j).slice(0, 200));
 if (!j.command.includes("--save-learned")) throw new Error("command " + j.command);
 if (Math.round(j.arms.reduce((n, a) => n + a.pulls, 0)) !== 200) throw new Error("pulls do not add up to the iterations");
 ' "$work/prior.json" || failures=$((failures + 1))

@@ -272,7 +272,8 @@ TEST(EvalPlan, TheBenchPlansParse) {
                               Expected{"paper-60s-medium-small-lnslab.json", 12, 120}, Expected{"paper-full.json", 1500, 72000},
                               Expected{"svm-60s-medium.json", 30, 120}, Expected{"nns-60s-medium.json", 30, 120},
                               Expected{"contextual-prior-60s-medium.json", 30, 180},
-                              Expected{"contextual-prior-60s-m16.json", 10, 20}}) {
+                              Expected{"contextual-prior-60s-m16.json", 10, 20},
+                              Expected{"contextual-8up-60s-medium.json", 30, 30}}) {
         native::PlanContext context;
         context.plan_file = std::string(LNSLAB_SOURCE_DIR) + "/bench/plans/" + e.file;
         context.working_dir = "/tmp";

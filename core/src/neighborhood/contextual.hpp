@@ -32,7 +32,7 @@ public:
     static constexpr OptionSpec kOptions[] = {
         {"contextual-heuristics", OptionType::kChoiceList, "random-walk,random-walk-prob,tackle",
          "Contextual: the destroy heuristics paired with each size", 0.0, 0.0, false, false, kHeuristicNames},
-        {"contextual-sizes", OptionType::kIntegerList, "4,8,16,32",
+        {"contextual-sizes", OptionType::kIntegerList, "8,16,32",
          "Contextual: the neighborhood sizes paired with each heuristic", 2.0, 1e6},
         {"contextual-exploration", OptionType::kReal, "0.1",
          "Contextual: the gain's noise scale v, or its prior with contextual-noise estimated (0 with fixed: greedy)",
