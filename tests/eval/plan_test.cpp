@@ -273,7 +273,8 @@ TEST(EvalPlan, TheBenchPlansParse) {
                               Expected{"svm-60s-medium.json", 30, 120}, Expected{"nns-60s-medium.json", 30, 120},
                               Expected{"contextual-prior-60s-medium.json", 30, 180},
                               Expected{"contextual-prior-60s-m16.json", 10, 20},
-                              Expected{"contextual-8up-60s-medium.json", 30, 30}}) {
+                              Expected{"contextual-8up-60s-medium.json", 30, 30},
+                              Expected{"contextual-prior-8up-60s-medium.json", 30, 30}}) {
         native::PlanContext context;
         context.plan_file = std::string(LNSLAB_SOURCE_DIR) + "/bench/plans/" + e.file;
         context.working_dir = "/tmp";
