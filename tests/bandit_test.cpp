@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -175,6 +176,25 @@ TEST_F(BanditStrategyTest, UniBanditSizesAreUniform) {
     const double expected = kDraws / 5.0;
     for (const auto& [size, count] : counts) chi_square += (count - expected) * (count - expected) / expected;
     EXPECT_LT(chi_square, 18.47);  // chi-square, 4 degrees of freedom, p = 0.001
+}
+
+TEST(TopDelayedAgents, AreTheMostDelayedInOrderTiesToTheLowerIdWithoutTheUndelayed) {
+    Rng rng(5);
+    for (const int k : {1, 3, 32, 500}) {
+        std::vector<int> delays(300);
+        for (int& d : delays) d = static_cast<int>(rng.below(6));  // many ties, many zeros
+        std::vector<int> expected;
+        for (int agent = 0; agent < static_cast<int>(delays.size()); ++agent) {
+            if (delays[static_cast<std::size_t>(agent)] > 0) expected.push_back(agent);
+        }
+        std::stable_sort(expected.begin(), expected.end(), [&delays](int a, int b) {
+            return delays[static_cast<std::size_t>(a)] > delays[static_cast<std::size_t>(b)];
+        });
+        if (static_cast<int>(expected.size()) > k) expected.resize(static_cast<std::size_t>(k));
+        std::vector<int> top;
+        top_delayed_agents(delays, k, top);
+        EXPECT_EQ(top, expected) << "k = " << k;
+    }
 }
 
 TEST_F(BanditStrategyTest, AddressLearnsPerStartAgentAmongTheMostDelayed) {

@@ -13,14 +13,17 @@ AddressStrategy::AddressStrategy(const StrategyContext& context)
       collected_(context.instance.agent_count()) {
     for (int rank = 1; rank <= k_; ++rank) names_.push_back("rank " + std::to_string(rank));
     choices_.assign(names_.size(), 0);
-    top_.reserve(static_cast<std::size_t>(k_));
+    top_.reserve(static_cast<std::size_t>(context.instance.agent_count()));
 }
 
 bool AddressStrategy::select(const SearchView& view, int size, Rng& rng, std::vector<int>& agents) {
     agents.clear();
     start_ = -1;
     last_rank_ = -1;
-    top_delayed_agents(view.delays, k_, top_);
+    if (view.version != ranked_version_) {  // the delays are those of the last selection otherwise
+        top_delayed_agents(view.delays, k_, top_);
+        ranked_version_ = view.version;
+    }
     if (top_.empty()) return false;  // no agent is delayed
     double best = -1.0;
     for (int rank = 0; rank < static_cast<int>(top_.size()); ++rank) {

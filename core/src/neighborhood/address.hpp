@@ -5,6 +5,7 @@
 /// agent is chosen by Thompson sampling among the K most delayed agents, with a Beta(1, 1)
 /// posterior per agent that counts whether neighborhoods started from it improved the solution.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,7 @@ private:
     std::vector<double> alpha_;  // per agent, never reset (as published)
     std::vector<double> beta_;
     std::vector<int> top_;
+    std::uint64_t ranked_version_ = ~std::uint64_t{0};  // the solution version top_ ranks
     AgentSet collected_;
     std::vector<std::string> names_;
     std::vector<std::int64_t> choices_;

@@ -16,7 +16,7 @@ TackleStrategy::TackleStrategy(const StrategyContext& context)
     for (int rank = 1; rank <= k_; ++rank) names_.push_back("rank " + std::to_string(rank));
     names_.push_back("outside top " + std::to_string(k_));
     choices_.assign(names_.size(), 0);
-    top_.reserve(static_cast<std::size_t>(k_));
+    top_.reserve(static_cast<std::size_t>(context.instance.agent_count()));
     previous_top_.reserve(static_cast<std::size_t>(k_));
 }
 
@@ -24,13 +24,13 @@ bool TackleStrategy::select(const SearchView& view, int size, Rng& rng, std::vec
     agents.clear();
     start_ = -1;
     intended_rank_ = -1;
-    if (view.version != sampled_version_) {
+    if (view.version != sampled_version_) {  // the delays are those of the last selection otherwise
         sampler_.rebuild(view.delays);
+        top_delayed_agents(view.delays, k_, top_);
         sampled_version_ = view.version;
     }
     if (sampler_.total() <= 0) return false;  // no agent is delayed
     const int intent = sampler_.draw(rng);
-    top_delayed_agents(view.delays, k_, top_);
     if (top_ != previous_top_) {  // ranked list changed, as published: re-rankings count
         std::fill(alpha_.begin(), alpha_.end(), 1.0);
         std::fill(beta_.begin(), beta_.end(), 1.0);

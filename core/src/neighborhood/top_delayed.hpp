@@ -14,6 +14,7 @@ inline constexpr OptionSpec kTopKOption{"top-k", OptionType::kInteger, "32",
 
 /// Fills `top` with the (at most) `k` agents of greatest delay, most delayed first, ties to the
 /// lower id. Agents without delay are left out: a walk from them cannot shorten their paths.
+/// `top` holds every delayed agent on the way, so a capacity of the agent count allocates nothing.
 void top_delayed_agents(std::span<const int> delays, int k, std::vector<int>& top);
 
 }  // namespace lnslab
