@@ -291,6 +291,66 @@ TEST_F(BanditStrategyTest, ContextualFindsTheBestArmOfEachContext) {
     EXPECT_GT(right_late, late * 9 / 10);
 }
 
+TEST_F(BanditStrategyTest, ContextualEvidenceFadesOnlyAfterTheSolutionImproved) {
+    // One pair, memory 0.5: its evidence's weight in pulls is 0.5 w + 1 after a pull that fades.
+    testing::ViewHolder holder(instance(), solution());
+    const auto pulls_after = [&](const char* forgetting, const std::vector<int>& improvements) {
+        OptionValues values;
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[0], "random-walk").is_ok());
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[1], "4").is_ok());
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[3], "0.5").is_ok());  // contextual-memory
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[7], forgetting).is_ok());
+        const OptionReader reader(ContextualStrategy::kOptions, values);
+        ContextualStrategy bandit(StrategyContext{instance(), reader});
+        Rng rng(4);
+        for (const int improvement : improvements) {
+            bandit.choose_arm(holder.view(), rng);
+            bandit.observe({improvement, 4, 100});
+        }
+        Result<ContextualPrior> state = parse_contextual_prior(bandit.learned_state());
+        EXPECT_TRUE(state.is_ok());
+        return state.value().arms[0].pulls;
+    };
+    const std::vector<int> ten_failures(10, 0);
+    EXPECT_DOUBLE_EQ(pulls_after("change", ten_failures), 10.0);  // nothing changed: all kept
+    EXPECT_NEAR(pulls_after("pull", ten_failures), 2.0 - std::pow(0.5, 9), 1e-12);
+    std::vector<int> then_success = ten_failures;
+    then_success.push_back(3);
+    EXPECT_DOUBLE_EQ(pulls_after("change", then_success), 11.0);  // the improving pull itself adds
+    then_success.push_back(0);
+    EXPECT_DOUBLE_EQ(pulls_after("change", then_success), 6.5);  // the next pull fades: 0.5 * 11 + 1
+}
+
+TEST_F(BanditStrategyTest, ContextualAfterChangeNeverRanksAPairBelowAGainOfZero) {
+    // With contextual-forgetting change. Pair 0 gains 1 at the high delay and 0 at half of it, so
+    // its linear fit predicts a negative gain at a tenth. Greedy (noise 0), it stays level with
+    // pair 1, never tried (mean 0), and the tie goes to the first pair, rather than ranking below it.
+    testing::ViewHolder holder(instance(), solution());
+    OptionValues values;
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[0], "random-walk").is_ok());
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[1], "4,8").is_ok());
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[2], "0").is_ok());      // contextual-exploration
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[6], "fixed").is_ok());  // contextual-noise
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[7], "change").is_ok());  // contextual-forgetting
+    const OptionReader reader(ContextualStrategy::kOptions, values);
+    ContextualStrategy bandit(StrategyContext{instance(), reader});
+    std::vector<int> high(holder.delays.size(), 10);
+    std::vector<int> half(holder.delays.size(), 0);
+    std::vector<int> tenth(holder.delays.size(), 0);
+    for (std::size_t i = 0; i < half.size(); i += 2) half[i] = 10;
+    for (std::size_t i = 0; i < tenth.size(); i += 10) tenth[i] = 10;
+    const SearchView high_view{instance(), solution(), holder.table, high, 1u};
+    const SearchView half_view{instance(), solution(), holder.table, half, 2u};
+    const SearchView tenth_view{instance(), solution(), holder.table, tenth, 3u};
+    Rng rng(6);
+    for (int round = 0; round < 200; ++round) {
+        const bool is_high = round % 2 == 0;
+        ASSERT_EQ(bandit.choose_arm(is_high ? high_view : half_view, rng), 0);
+        bandit.learn(is_high ? 1.0 : 0.0);
+    }
+    EXPECT_EQ(bandit.choose_arm(tenth_view, rng), 0);
+}
+
 TEST_F(BanditStrategyTest, ContextualPairsTackleWithItsSizes) {
     // TACKLE's pairs are named after the option, not after the walk TACKLE ends in, and TACKLE
     // hears the outcomes of the iterations it chose.

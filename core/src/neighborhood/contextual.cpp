@@ -45,7 +45,7 @@ void ContextualStrategy::ArmModel::refresh() {
     }
 }
 
-double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_work, Rng& rng) const {
+double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_work, bool floor_at_zero, Rng& rng) const {
     // Linear Thompson sampling draws theta ~ N(theta_hat, v^2 A^-1); with one model per arm,
     // theta . x is then N(theta_hat . x, v^2 x^T A^-1 x), so one normal draw per arm suffices.
     double mean = 0.0;
@@ -62,6 +62,10 @@ double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_wo
     const double relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work
                                  : prior_relative_work > 0.0  ? prior_relative_work
                                                               : 1.0;
+    // A gain is never negative. Evidence kept from early in the search makes a linear fit predict
+    // one late (at delay shares not seen yet), which would rank a pair that still pays below one
+    // that never did.
+    if (floor_at_zero) mean = std::max(mean, 0.0);
     return (mean + noise * std::sqrt(width) * sample_normal(rng)) / relative_work;
 }
 
@@ -129,7 +133,8 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
       sizes_(context.options.integers("contextual-sizes")),
       exploration_(context.options.real("contextual-exploration")),
       estimated_noise_(context.options.text("contextual-noise") == "estimated"),
-      memory_(context.options.real("contextual-memory")) {
+      memory_(context.options.real("contextual-memory")),
+      fade_after_change_only_(context.options.text("contextual-forgetting") == "change") {
     for (const std::string_view name : context.options.names("contextual-heuristics")) {
         // Every choice of the option is a registry row, made from the options declared above.
         const StrategyEntry& entry = *find_strategy(name);
@@ -196,7 +201,7 @@ int ContextualStrategy::choose_arm(const SearchView& view, Rng& rng) {
     context_ = {1.0, delay_ / initial_delay_, delayed_share_};
     double best = -1e300;
     for (int arm = 0; arm < static_cast<int>(models_.size()); ++arm) {
-        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, rng);
+        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, fade_after_change_only_, rng);
         if (rate > best) {  // the first maximum wins
             best = rate;
             arm_ = arm;
@@ -240,12 +245,17 @@ void ContextualStrategy::observe(const NeighborhoodOutcome& outcome) {
     const double gain = static_cast<double>(outcome.improvement) / std::max(1.0, delay_);
     gain_scale_ = gain_scale_ == 0.0 ? gain : (1.0 - kAverageWeight) * gain_scale_ + kAverageWeight * gain;
     learn(gain / gain_scale_, work);
+    ++improvements_;
 }
 
 void ContextualStrategy::learn(double gain, double work) {
     if (work > 0.0) mean_work_ = mean_work_ == 0.0 ? work : (1.0 - kAverageWeight) * mean_work_ + kAverageWeight * work;
     ArmModel& model = models_[static_cast<std::size_t>(arm_)];
-    model.learn(context_, gain, work, memory_);
+    // Late in a search successes are rare, and evidence that faded at every pull would hold too
+    // few of them to tell the pairs apart; while the solution stays as it was, nothing is stale.
+    const bool fade = !fade_after_change_only_ || model.seen_improvements != improvements_;
+    model.seen_improvements = improvements_;
+    model.learn(context_, gain, work, fade ? memory_ : 1.0);
     model.refresh_noise(exploration_, estimated_noise_);
 }
 

@@ -24,11 +24,13 @@ public:
     /// Context features: bias, remaining delay share, delayed-agent share.
     static constexpr int kFeatures = kContextFeatures;
     /// Its options: contextual-heuristics, contextual-sizes, contextual-exploration,
-    /// contextual-memory, its prior (model, contextual-prior-weight), contextual-noise, and those
+    /// contextual-memory, contextual-forgetting, its prior (model, contextual-prior-weight),
+    /// contextual-noise, and those
     /// of its walks and of TACKLE's start agents.
     static constexpr std::string_view kHeuristicNames[] = {"random-walk", "random-walk-prob", "intersection", "random",
                                                             "tackle"};
     static constexpr std::string_view kNoiseNames[] = {"fixed", "estimated"};
+    static constexpr std::string_view kForgettingNames[] = {"pull", "change"};
     static constexpr OptionSpec kOptions[] = {
         {"contextual-heuristics", OptionType::kChoiceList, "random-walk,random-walk-prob,tackle",
          "Contextual: the destroy heuristics paired with each size", 0.0, 0.0, false, false, kHeuristicNames},
@@ -38,7 +40,8 @@ public:
          "Contextual: the gain's noise scale v, or its prior with contextual-noise estimated (0 with fixed: greedy)",
          0.0, 100.0},
         {"contextual-memory", OptionType::kReal, "0.99",
-         "Contextual: weight each pair's past evidence keeps at each of its pulls (1: never forget)", 0.0, 1.0},
+         "Contextual: weight a pair's past evidence keeps each time it fades (contextual-forgetting; 1: never forget)",
+         0.0, 1.0},
         kModelOptionSpec,  // optional here: a prior
         {"contextual-prior-weight", OptionType::kReal, "100",
          "Contextual: the most pulls of evidence a pair's prior counts for (0: the prior is checked, not used)", 0.0, 1e15},
@@ -46,6 +49,10 @@ public:
          "Contextual: the gain's noise scale: estimated per pair from its residuals (contextual-exploration its prior) "
          "or fixed (contextual-exploration)",
          0.0, 0.0, false, false, kNoiseNames},
+        {"contextual-forgetting", OptionType::kChoice, "pull",
+         "Contextual: a pair's evidence fades at every pull (pull) or only at its pulls after the solution improved, "
+         "its predicted gain then floored at 0 (change)",
+         0.0, 0.0, false, false, kForgettingNames},
         kWalkConflictsOption,
         RandomWalkProbStrategy::kOptions[1],
         kTopKOption,
@@ -98,10 +105,12 @@ private:
         double prior_relative_work = 0.0;  // its work over the average, from a prior (0: none)
         double gain_squares = 0.0;  // sum of w g^2, for the noise estimate
         double noise = 0.0;         // v, the scale of its draws' noise
+        std::int64_t seen_improvements = 0;  // the strategy's improvement count at its last pull
 
         ArmModel();
-        // A draw of the arm's gain per unit of work at context `x`, relative to `mean_work`.
-        double sample_rate(const Vector& x, double mean_work, Rng& rng) const;
+        // A draw of the arm's gain per unit of work at context `x`, relative to `mean_work`; the
+        // fit's mean gain floored at 0 first if `floor_at_zero`.
+        double sample_rate(const Vector& x, double mean_work, bool floor_at_zero, Rng& rng) const;
         // Sets `noise` to `exploration`, or to the noise estimated from the residuals with it as
         // the prior's scale; called whenever the evidence changes, so a choice only reads it.
         void refresh_noise(double exploration, bool estimated);
@@ -126,6 +135,7 @@ private:
     double exploration_;
     bool estimated_noise_;
     double memory_;
+    bool fade_after_change_only_;
     std::vector<ArmModel> models_;  // one per (heuristic, size), heuristic-major
     std::vector<std::string> names_;
     std::vector<std::int64_t> choices_;
@@ -139,6 +149,7 @@ private:
     std::int64_t path_steps_ = 0;   // of the chosen agents: part of the work of their replan
     double mean_work_ = 0.0;        // average work of an iteration, any arm
     double gain_scale_ = 0.0;       // average positive relative gain, for normalisation
+    std::int64_t improvements_ = 0;  // iterations that lowered the sum of costs
 };
 
 }  // namespace lnslab
