@@ -25,7 +25,8 @@ std::string shipped_model(const LoadedScene& scene, std::string_view strategy) {
 
 // Selection from the initial solution. A learned strategy gets its shipped model, and the state
 // counts as changed in every iteration, so its features are recomputed as after an accepted
-// iteration.
+// iteration. For the others it never changes: ADDRESS and TACKLE, which rank the most delayed
+// agents once per solution version, are timed without that ranking (as after a rejection).
 void select_neighborhood(benchmark::State& state, const LoadedScene* scene, std::string_view name, std::string model) {
     if (scene->initial.empty()) {
         state.SkipWithError(scene->error.c_str());

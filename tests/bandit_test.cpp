@@ -299,7 +299,7 @@ TEST_F(BanditStrategyTest, ContextualEvidenceFadesOnlyAfterTheSolutionImproved) 
         EXPECT_TRUE(values.set(ContextualStrategy::kOptions[0], "random-walk").is_ok());
         EXPECT_TRUE(values.set(ContextualStrategy::kOptions[1], "4").is_ok());
         EXPECT_TRUE(values.set(ContextualStrategy::kOptions[3], "0.5").is_ok());  // contextual-memory
-        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[7], forgetting).is_ok());
+        EXPECT_TRUE(values.set(ContextualStrategy::kOptions[7], forgetting).is_ok());  // contextual-forgetting
         const OptionReader reader(ContextualStrategy::kOptions, values);
         ContextualStrategy bandit(StrategyContext{instance(), reader});
         Rng rng(4);
@@ -312,17 +312,17 @@ TEST_F(BanditStrategyTest, ContextualEvidenceFadesOnlyAfterTheSolutionImproved) 
         return state.value().arms[0].pulls;
     };
     const std::vector<int> ten_failures(10, 0);
-    EXPECT_DOUBLE_EQ(pulls_after("change", ten_failures), 10.0);  // nothing changed: all kept
+    EXPECT_DOUBLE_EQ(pulls_after("improvement", ten_failures), 10.0);  // nothing improved: all kept
     EXPECT_NEAR(pulls_after("pull", ten_failures), 2.0 - std::pow(0.5, 9), 1e-12);
     std::vector<int> then_success = ten_failures;
     then_success.push_back(3);
-    EXPECT_DOUBLE_EQ(pulls_after("change", then_success), 11.0);  // the improving pull itself adds
+    EXPECT_DOUBLE_EQ(pulls_after("improvement", then_success), 11.0);  // the improving pull itself adds
     then_success.push_back(0);
-    EXPECT_DOUBLE_EQ(pulls_after("change", then_success), 6.5);  // the next pull fades: 0.5 * 11 + 1
+    EXPECT_DOUBLE_EQ(pulls_after("improvement", then_success), 6.5);  // the next pull fades: 0.5 * 11 + 1
 }
 
-TEST_F(BanditStrategyTest, ContextualAfterChangeNeverRanksAPairBelowAGainOfZero) {
-    // With contextual-forgetting change. Pair 0 gains 1 at the high delay and 0 at half of it, so
+TEST_F(BanditStrategyTest, ContextualForgettingPerImprovementNeverRanksAPairBelowAGainOfZero) {
+    // With contextual-forgetting improvement. Pair 0 gains 1 at the high delay and 0 at half of it, so
     // its linear fit predicts a negative gain at a tenth. Greedy (noise 0), it stays level with
     // pair 1, never tried (mean 0), and the tie goes to the first pair, rather than ranking below it.
     testing::ViewHolder holder(instance(), solution());
@@ -331,7 +331,7 @@ TEST_F(BanditStrategyTest, ContextualAfterChangeNeverRanksAPairBelowAGainOfZero)
     ASSERT_TRUE(values.set(ContextualStrategy::kOptions[1], "4,8").is_ok());
     ASSERT_TRUE(values.set(ContextualStrategy::kOptions[2], "0").is_ok());      // contextual-exploration
     ASSERT_TRUE(values.set(ContextualStrategy::kOptions[6], "fixed").is_ok());  // contextual-noise
-    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[7], "change").is_ok());  // contextual-forgetting
+    ASSERT_TRUE(values.set(ContextualStrategy::kOptions[7], "improvement").is_ok());  // contextual-forgetting
     const OptionReader reader(ContextualStrategy::kOptions, values);
     ContextualStrategy bandit(StrategyContext{instance(), reader});
     std::vector<int> high(holder.delays.size(), 10);

@@ -31,7 +31,8 @@ struct Pin {
 
 // "init/<solver>": the initial solution on the mild instance ("init-crowded/<solver>" on the
 // crowded one, where LNS2 must repair); "strategy/<name>": 300 iterations from the PP solution
-// ("strategy/contextual/fixed-noise": with --contextual-noise fixed);
+// ("strategy/contextual/fixed-noise": with --contextual-noise fixed; ".../improvement":
+// with --contextual-forgetting improvement);
 // "replan/<name>": 100 random-walk iterations with M = 6 from it; "profile/<profile>/<replan>":
 // 100 iterations of the profile's default strategy from it.
 constexpr Pin kPins[] = {
@@ -53,6 +54,7 @@ constexpr Pin kPins[] = {
     {"strategy/tackle", 0x017c4bb64ef72b8eULL},
     {"strategy/contextual", 0xf7a5361699dfeaf6ULL},
     {"strategy/contextual/fixed-noise", 0x6dbae95bcbe0cfceULL},
+    {"strategy/contextual/improvement", 0x7daaee8aba2e8c14ULL},
     {"strategy/svm", 0x371a02b5106d8156ULL},
     {"strategy/ori-svm", 0x13aa3d686e345da9ULL},
     {"replan/pp", 0x8b40efd34f9dc54cULL},
@@ -139,10 +141,13 @@ int main() {
         }
         check("strategy/" + std::string(entry.name), mild, improved(mild, pp, options, clock));
         if (entry.name == "contextual") {
+            LnsOptions forgetting = options;
             for (const OptionSpec& spec : entry.options) {
                 if (spec.name == "contextual-noise") options.options.set(spec, "fixed");
+                if (spec.name == "contextual-forgetting") forgetting.options.set(spec, "improvement");
             }
             check("strategy/contextual/fixed-noise", mild, improved(mild, pp, options, clock));
+            check("strategy/contextual/improvement", mild, improved(mild, pp, forgetting, clock));
         }
     }
     for (const ReplannerEntry& entry : replanner_registry()) {

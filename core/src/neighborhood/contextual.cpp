@@ -62,9 +62,10 @@ double ContextualStrategy::ArmModel::sample_rate(const Vector& x, double mean_wo
     const double relative_work = work > 0.0 && mean_work > 0.0 ? work / mean_work
                                  : prior_relative_work > 0.0  ? prior_relative_work
                                                               : 1.0;
-    // A gain is never negative. Evidence kept from early in the search makes a linear fit predict
-    // one late (at delay shares not seen yet), which would rank a pair that still pays below one
-    // that never did.
+    // A gain is never negative. Evidence kept from early in the search (forgetting per
+    // improvement) makes a linear fit predict one late, at delay shares not seen yet, which would
+    // rank a pair that still pays below one that never did. Forgetting per pull drops that
+    // evidence in time and keeps its validated runs unchanged, so it has no floor.
     if (floor_at_zero) mean = std::max(mean, 0.0);
     return (mean + noise * std::sqrt(width) * sample_normal(rng)) / relative_work;
 }
@@ -134,7 +135,7 @@ ContextualStrategy::ContextualStrategy(const StrategyContext& context)
       exploration_(context.options.real("contextual-exploration")),
       estimated_noise_(context.options.text("contextual-noise") == "estimated"),
       memory_(context.options.real("contextual-memory")),
-      fade_after_change_only_(context.options.text("contextual-forgetting") == "change") {
+      fade_after_improvement_only_(context.options.text("contextual-forgetting") == "improvement") {
     for (const std::string_view name : context.options.names("contextual-heuristics")) {
         // Every choice of the option is a registry row, made from the options declared above.
         const StrategyEntry& entry = *find_strategy(name);
@@ -201,7 +202,7 @@ int ContextualStrategy::choose_arm(const SearchView& view, Rng& rng) {
     context_ = {1.0, delay_ / initial_delay_, delayed_share_};
     double best = -1e300;
     for (int arm = 0; arm < static_cast<int>(models_.size()); ++arm) {
-        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, fade_after_change_only_, rng);
+        const double rate = models_[static_cast<std::size_t>(arm)].sample_rate(context_, mean_work_, fade_after_improvement_only_, rng);
         if (rate > best) {  // the first maximum wins
             best = rate;
             arm_ = arm;
@@ -252,8 +253,8 @@ void ContextualStrategy::learn(double gain, double work) {
     if (work > 0.0) mean_work_ = mean_work_ == 0.0 ? work : (1.0 - kAverageWeight) * mean_work_ + kAverageWeight * work;
     ArmModel& model = models_[static_cast<std::size_t>(arm_)];
     // Late in a search successes are rare, and evidence that faded at every pull would hold too
-    // few of them to tell the pairs apart; while the solution stays as it was, nothing is stale.
-    const bool fade = !fade_after_change_only_ || model.seen_improvements != improvements_;
+    // few of them to tell the pairs apart; while the sum of costs stays as it was, nothing is stale.
+    const bool fade = !fade_after_improvement_only_ || model.seen_improvements != improvements_;
     model.seen_improvements = improvements_;
     model.learn(context_, gain, work, fade ? memory_ : 1.0);
     model.refresh_noise(exploration_, estimated_noise_);

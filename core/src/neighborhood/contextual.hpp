@@ -24,13 +24,12 @@ public:
     /// Context features: bias, remaining delay share, delayed-agent share.
     static constexpr int kFeatures = kContextFeatures;
     /// Its options: contextual-heuristics, contextual-sizes, contextual-exploration,
-    /// contextual-memory, contextual-forgetting, its prior (model, contextual-prior-weight),
-    /// contextual-noise, and those
-    /// of its walks and of TACKLE's start agents.
+    /// contextual-memory, its prior (model, contextual-prior-weight), contextual-noise,
+    /// contextual-forgetting, and those of its walks and of TACKLE's start agents.
     static constexpr std::string_view kHeuristicNames[] = {"random-walk", "random-walk-prob", "intersection", "random",
                                                             "tackle"};
     static constexpr std::string_view kNoiseNames[] = {"fixed", "estimated"};
-    static constexpr std::string_view kForgettingNames[] = {"pull", "change"};
+    static constexpr std::string_view kForgettingNames[] = {"pull", "improvement"};
     static constexpr OptionSpec kOptions[] = {
         {"contextual-heuristics", OptionType::kChoiceList, "random-walk,random-walk-prob,tackle",
          "Contextual: the destroy heuristics paired with each size", 0.0, 0.0, false, false, kHeuristicNames},
@@ -50,8 +49,8 @@ public:
          "or fixed (contextual-exploration)",
          0.0, 0.0, false, false, kNoiseNames},
         {"contextual-forgetting", OptionType::kChoice, "pull",
-         "Contextual: a pair's evidence fades at every pull (pull) or only at its pulls after the solution improved, "
-         "its predicted gain then floored at 0 (change)",
+         "Contextual: a pair's evidence fades at every pull (pull) or only at its pulls after the sum of costs fell, "
+         "its predicted gain then floored at 0 (improvement)",
          0.0, 0.0, false, false, kForgettingNames},
         kWalkConflictsOption,
         RandomWalkProbStrategy::kOptions[1],
@@ -135,7 +134,7 @@ private:
     double exploration_;
     bool estimated_noise_;
     double memory_;
-    bool fade_after_change_only_;
+    bool fade_after_improvement_only_;
     std::vector<ArmModel> models_;  // one per (heuristic, size), heuristic-major
     std::vector<std::string> names_;
     std::vector<std::int64_t> choices_;
