@@ -322,9 +322,10 @@ TEST_F(BanditStrategyTest, ContextualEvidenceFadesOnlyAfterTheSolutionImproved) 
 }
 
 TEST_F(BanditStrategyTest, ContextualForgettingPerImprovementNeverRanksAPairBelowAGainOfZero) {
-    // With contextual-forgetting improvement. Pair 0 gains 1 at the high delay and 0 at half of it, so
-    // its linear fit predicts a negative gain at a tenth. Greedy (noise 0), it stays level with
-    // pair 1, never tried (mean 0), and the tie goes to the first pair, rather than ranking below it.
+    // With contextual-forgetting improvement. Pair 0 gains 1 at the high delay and 0 at half of
+    // it, so its linear fit predicts a negative gain at a tenth. Greedy (noise 0), it stays level
+    // with pair 1, never tried (mean 0), and the tie goes to the first pair, rather than ranking
+    // below it.
     testing::ViewHolder holder(instance(), solution());
     OptionValues values;
     ASSERT_TRUE(values.set(ContextualStrategy::kOptions[0], "random-walk").is_ok());

@@ -80,6 +80,7 @@ public:
     int choose_arm(const SearchView& view, Rng& rng);
     /// The bandit's update of the arm chosen last: `gain` already normalised (about 1 for a
     /// typical improvement, 0 for none) and the iteration's `work` (0: leave the arm's average).
+    /// Only observe() counts improvements, which contextual-forgetting improvement fades after.
     void learn(double gain, double work = 0.0);
     /// The heuristic of the pairs `index` * (number of sizes) onwards (for tests).
     const NeighborhoodStrategy& heuristic(int index) const { return *heuristics_[static_cast<std::size_t>(index)]; }
