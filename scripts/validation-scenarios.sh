@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Makes the validation set that issue 10's variants were chosen on (bench/RESULTS.md): per
+# Makes the validation set that issue 10's variants were mostly chosen on (bench/RESULTS.md): per
 # benchmark map, the scenarios that `lnslab gen scen --seed 901..904` generates at the map's
 # medium agent count (never the benchmark's random-1..25), in maps/validation/ beside a link to
 # the map ($LNSLAB_MAPS, default ../shared/maps, relative to the source tree; the maps are
