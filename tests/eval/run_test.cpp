@@ -36,13 +36,15 @@ std::vector<std::string> eval_args(const TempDir& dir, const std::string& run, s
     return args;
 }
 
-int done_lns_cells(const std::string& db) {
+// How many LNS cells of `db` have `status`.
+int lns_cells(const std::string& db, CellStatus status) {
     int n = 0;
-    for (const auto& [key, row] : rows_by_key(db)) n += row.cell.kind == native::CellKind::kLns && row.status == CellStatus::kDone;
+    for (const auto& [key, row] : rows_by_key(db)) n += row.cell.kind == native::CellKind::kLns && row.status == status;
     return n;
 }
 
-// Starts `lnslab eval` on `run`, waits until `done` LNS cells are done, then sends `signal`.
+// Starts `lnslab eval` on `run`, waits until `done` LNS cells are done and another is in flight
+// (a slow sanitizer build can be between two cells), then sends `signal`.
 int interrupt_after(const TempDir& dir, const std::string& run, int done, int signal) {
     std::vector<std::string> argv = {lnslab_binary()};
     for (const std::string& a : eval_args(dir, run, {"--jobs", "2"})) argv.push_back(a);
@@ -51,7 +53,7 @@ int interrupt_after(const TempDir& dir, const std::string& run, int done, int si
     const std::string db = dir.file(run + "/results.sqlite");
     for (int waited = 0; waited < 6000; ++waited) {
         if (native::poll_child(pid.value())) return -2;  // finished before the signal: the test's cells are too short
-        if (fs::exists(db) && done_lns_cells(db) >= done) break;
+        if (fs::exists(db) && lns_cells(db, CellStatus::kDone) >= done && lns_cells(db, CellStatus::kRunning) >= 1) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     kill(pid.value(), signal);
