@@ -12,6 +12,7 @@
 #include "lnslab/learn/candidate_evaluation.hpp"
 #include "lnslab/learn/candidates.hpp"
 #include "lnslab/lns/lns.hpp"
+#include "lnslab/neighborhood/strategy_registry.hpp"
 #include "lns_fixture.hpp"
 #include "test_support.hpp"
 
@@ -53,6 +54,39 @@ TEST(CandidateProposer, DropsDuplicatesAndStopsAfterThreeTriesPerCandidate) {
     }
     EXPECT_EQ(seen.size(), 3u);
     EXPECT_FALSE(set.add(set.agents(0), "random")) << "a duplicate is not added";
+}
+
+TEST(CandidateProposer, HandsItsOptionsToItsBaseStrategies) {
+    // One strategy, one size, one candidate: propose() selects once with the rng as given, so its
+    // candidate is what random-walk made with the same options selects.
+    const testing::SolvedInstance f = testing::solved_random_instance(16, 10.0, 60, 4);
+    const testing::ViewHolder holder(f.instance, f.solution);
+    const StrategyEntry& walk = *find_strategy("random-walk");
+    const auto spec = std::find_if(walk.options.begin(), walk.options.end(),
+                                   [](const OptionSpec& o) { return o.name == "walk-conflicts"; });
+    ASSERT_NE(spec, walk.options.end());
+    OptionValues vertex_edge;
+    ASSERT_TRUE(vertex_edge.set(*spec, "vertex-edge").is_ok());
+    const auto first_candidate = [&](const OptionValues& values, std::uint64_t seed) {
+        Result<CandidateProposer> made = CandidateProposer::create(f.instance, {{"random-walk"}, 8, 8, 1}, values);
+        EXPECT_TRUE(made.is_ok()) << made.message();
+        CandidateSet set;
+        Rng rng(seed);
+        made.value().propose(holder.view(), rng, set);
+        return set.empty() ? std::vector<int>{} : std::vector<int>(set.agents(0).begin(), set.agents(0).end());
+    };
+    int differing = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        Result<std::unique_ptr<NeighborhoodStrategy>> direct = make_strategy("random-walk", f.instance, vertex_edge);
+        ASSERT_TRUE(direct.is_ok());
+        std::vector<int> agents;
+        Rng rng(seed);
+        if (!direct.value()->select(holder.view(), 8, rng, agents)) agents.clear();
+        std::sort(agents.begin(), agents.end());
+        EXPECT_EQ(first_candidate(vertex_edge, seed), agents) << seed;
+        differing += first_candidate(vertex_edge, seed) != first_candidate({}, seed);
+    }
+    EXPECT_GT(differing, 0) << "the option changes some walk, so the proposer read it";
 }
 
 TEST(CandidateProposer, HuangEtAlsSourceMixesTwoStrategiesAndSizesFiveToSixteen) {

@@ -1,7 +1,7 @@
 #pragma once
 // `lnslab eval PLAN --dry-run`: how many runs a plan has, how many are done, and the core hours
 // left. Each LNS cell counts its time limit plus a second of start-up; each initial state its
-// initial solver's full time limit (an upper bound: most take far less).
+// initial solver's full time limit plus the same second (an upper bound: most take far less).
 
 #include <string>
 #include <vector>

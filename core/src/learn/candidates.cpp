@@ -31,7 +31,8 @@ bool CandidateSet::add(std::span<const int> sorted_agents, std::string_view heur
     return true;
 }
 
-Result<CandidateProposer> CandidateProposer::create(const Instance& instance, CandidateSource source) {
+Result<CandidateProposer> CandidateProposer::create(const Instance& instance, CandidateSource source,
+                                                    const OptionValues& base_options) {
     if (source.strategies.empty()) return Status::error("candidates need at least one base strategy");
     if (source.min_size < 1 || source.max_size > kMaxCandidateSize || source.min_size > source.max_size) {
         return Status::error("candidate sizes must satisfy 1 <= min <= max <= 1000000, got " +
@@ -44,7 +45,7 @@ Result<CandidateProposer> CandidateProposer::create(const Instance& instance, Ca
         if (entry != nullptr && entry->learned) {
             return Status::error("base strategy '" + name + "' is itself learned; candidates come from rule-based ones");
         }
-        Result<std::unique_ptr<NeighborhoodStrategy>> made = make_strategy(name, instance);
+        Result<std::unique_ptr<NeighborhoodStrategy>> made = make_strategy(name, instance, base_options);
         if (!made.is_ok()) return Status::error("base strategy: " + made.message());
         strategies.push_back(std::move(made).value());
     }

@@ -13,6 +13,7 @@
 #include "lnslab/learn/svm_features.hpp"
 #include "lnslab/learn/svm_model.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
+#include "neighborhood/random_walk_prob.hpp"
 
 namespace lnslab {
 
@@ -21,6 +22,9 @@ inline constexpr OptionSpec kSvmOptions[] = {
     kModelOptionSpec,
     {"svm-candidates", OptionType::kInteger, "20", "SVM: candidate neighborhoods proposed and ranked per iteration", 1.0,
      1000.0},
+    // Handed on to the base strategies that propose the candidates.
+    kWalkConflictsOption,
+    RandomWalkProbStrategy::kOptions[1],
 };
 
 /// Ranks candidates by the model's score of their features.

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lnslab/base/options.hpp"
 #include "lnslab/base/rng.hpp"
 #include "lnslab/base/status.hpp"
 #include "lnslab/neighborhood/strategy.hpp"
@@ -61,9 +62,11 @@ private:
 /// Proposes candidates with a CandidateSource's strategies.
 class CandidateProposer {
 public:
-    /// A proposer for `instance` (kept by reference). Fails for an unknown or learned strategy, no
-    /// strategy, sizes outside [1, 10^6] or min_size > max_size, or a count < 1.
-    static Result<CandidateProposer> create(const Instance& instance, CandidateSource source);
+    /// A proposer for `instance` (kept by reference) whose strategies read their options from
+    /// `base_options` (e.g. walk-conflicts; the rest default). Fails for an unknown or learned
+    /// strategy, no strategy, sizes outside [1, 10^6] or min_size > max_size, or a count < 1.
+    static Result<CandidateProposer> create(const Instance& instance, CandidateSource source,
+                                            const OptionValues& base_options = {});
 
     /// Fills `out` (cleared first) with up to source().count distinct neighborhoods of the state
     /// `view`, calling the base strategies at most 3 * count times: failed selections and
