@@ -277,8 +277,9 @@ TEST(EvalPlan, TheBenchPlansParse) {
                               Expected{"contextual-prior-8up-60s-medium.json", 30, 30},
                               Expected{"bandit-family-60s-medium.json", 30, 150},
                               Expected{"validation-60s-medium.json", 24, 72},
-                              Expected{"seeds-60s-medium.json", 60, 180},
-                              Expected{"seeds-60s-m16.json", 10, 20}}) {
+                              Expected{"seeds-60s-medium.json", 90, 270},
+                              Expected{"seeds-60s-m16.json", 15, 30},
+                              Expected{"seed0-60s-m16.json", 15, 30}}) {
         native::PlanContext context;
         context.plan_file = std::string(LNSLAB_SOURCE_DIR) + "/bench/plans/" + e.file;
         context.working_dir = "/tmp";
