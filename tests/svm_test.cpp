@@ -287,6 +287,47 @@ TEST(SvmModel, RefusesAModelOfAnotherMapOrSetting) {
     EXPECT_TRUE(made("svm", write_svm_model(m)).is_ok());
 }
 
+TEST(SvmStrategy, HandsItsWalkOptionsAndNoOthersToItsBaseStrategy) {
+    const testing::SolvedInstance fixture = testing::solved_random_instance(20, 10.0, 80, 6);
+    const testing::ViewHolder holder(fixture.instance, fixture.solution);
+    const StrategyEntry& svm = *find_strategy("svm");
+    OptionValues walks = testing::strategy_options(svm, fixture.instance);
+    for (const OptionSpec& spec : svm.options) {
+        if (spec.name == "walk-conflicts") {
+            ASSERT_TRUE(walks.set(spec, "vertex-edge").is_ok());
+        } else if (spec.name == "random-walk-prob-start-joins") {
+            ASSERT_TRUE(walks.set(spec, "no").is_ok());
+        }
+    }
+    const auto first_offer = [&](const OptionValues& values, std::uint64_t seed) {
+        Result<std::unique_ptr<NeighborhoodStrategy>> made = make_strategy("svm", fixture.instance, values);
+        EXPECT_TRUE(made.is_ok()) << made.message();
+        Rng rng(seed);
+        std::vector<int> agents;
+        if (!made.value()->select(holder.view(), 8, rng, agents)) agents.clear();
+        return agents;
+    };
+    int differing = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        differing += first_offer(walks, seed) != first_offer(testing::strategy_options(svm, fixture.instance), seed);
+    }
+    EXPECT_GT(differing, 0) << "the walk options reach the base strategy's walks";
+
+    // Its model is its own: a base that reads a model (contextual: a prior) does not get it.
+    std::string model = testing::svm_test_model(fixture.instance.grid(), SvmSetting::kUnified);
+    const std::size_t at = model.find("\"random-walk-prob\"");
+    ASSERT_NE(at, std::string::npos);
+    model.replace(at, std::string("\"random-walk-prob\"").size(), "\"contextual\"");
+    OptionValues contextual_base;
+    for (const OptionSpec& spec : svm.options) {
+        if (spec.name == kModelOption) {
+            ASSERT_TRUE(contextual_base.set(spec, model).is_ok());
+        }
+    }
+    Result<std::unique_ptr<NeighborhoodStrategy>> made = make_strategy("svm", fixture.instance, contextual_base);
+    EXPECT_TRUE(made.is_ok()) << made.message();
+}
+
 TEST(SvmStrategy, OffersItsCandidatesBestScoredFirst) {
     const testing::SolvedInstance fixture = testing::solved_random_instance(20, 10.0, 80, 6);
     const testing::ViewHolder holder(fixture.instance, fixture.solution);

@@ -31,7 +31,7 @@ Result<std::unique_ptr<NeighborhoodStrategy>> NnsStrategy::make(const StrategyCo
         setting == NnsSetting::kOri ? ori_nns_candidate_source(m.training.map.name) : m.training.source;
     source.count = static_cast<int>(context.options.integer("nns-candidates"));
     Result<CandidateProposer> proposer =
-        CandidateProposer::create(context.instance, std::move(source), context.options.values());
+        CandidateProposer::create(context.instance, std::move(source), candidate_walk_values(context.options));
     if (!proposer.is_ok()) return Status::error("model: " + proposer.message());
     Result<std::unique_ptr<NeuralScorer>> scorer = context.neural->load(m, context.instance);
     if (!scorer.is_ok()) return Status::error("model: " + scorer.message());

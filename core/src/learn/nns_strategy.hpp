@@ -16,7 +16,6 @@
 #include "lnslab/learn/nns_input.hpp"
 #include "lnslab/learn/nns_model.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
-#include "neighborhood/random_walk_prob.hpp"
 
 namespace lnslab {
 
@@ -26,9 +25,8 @@ inline constexpr OptionSpec kNnsOptions[] = {
     // "100": kNnsCandidates (a default is text here; a test checks they agree).
     {"nns-candidates", OptionType::kInteger, "100", "NNS: candidate neighborhoods proposed and scored per iteration", 1.0,
      1000.0},
-    // Handed on to the base strategies that propose the candidates.
-    kWalkConflictsOption,
-    RandomWalkProbStrategy::kOptions[1],
+    kCandidateWalkOptions[0],  // handed on to the base strategies
+    kCandidateWalkOptions[1],
 };
 
 /// Seconds an ori-nns replan may take: the PBS cut-off of Yan & Wu's code (PBS's own

@@ -1,10 +1,23 @@
 #include "learn/ranked_strategy.hpp"
 
+#include <cassert>
 #include <utility>
 
 #include "lnslab/learn/ranking.hpp"
 
 namespace lnslab {
+
+OptionValues candidate_walk_values(const OptionReader& options) {
+    OptionValues values;
+    for (const OptionSpec& spec : kCandidateWalkOptions) {
+        if (const std::string* given = options.values().find(spec.name)) {
+            const Status set = values.set(spec, *given);
+            assert(set.is_ok());  // checked against the same declaration when it was given
+            (void)set;
+        }
+    }
+    return values;
+}
 
 RankedStrategy::RankedStrategy(CandidateProposer proposer, const Clock* clock, RankedLimits limits)
     : proposer_(std::move(proposer)), clock_(clock), limits_(limits) {}

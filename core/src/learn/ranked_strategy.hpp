@@ -10,10 +10,20 @@
 #include <vector>
 
 #include "lnslab/base/clock.hpp"
+#include "lnslab/base/options.hpp"
 #include "lnslab/learn/candidates.hpp"
 #include "lnslab/neighborhood/strategy.hpp"
+#include "neighborhood/random_walk_prob.hpp"
 
 namespace lnslab {
+
+/// The options a ranked strategy declares and hands on to the base strategies that propose its
+/// candidates: those of the walks, which --profile paper sets. Its other options (its model
+/// among them) stay its own.
+inline constexpr OptionSpec kCandidateWalkOptions[] = {kWalkConflictsOption, kStartJoinsOption};
+
+/// The values given among `options` for kCandidateWalkOptions, for CandidateProposer::create.
+OptionValues candidate_walk_values(const OptionReader& options);
 
 /// How many of an iteration's candidates are offered and how long each replan may take.
 struct RankedLimits {

@@ -30,7 +30,7 @@ Result<std::unique_ptr<NeighborhoodStrategy>> SvmStrategy::make(const StrategyCo
     CandidateSource source = model.value().training.source;
     source.count = static_cast<int>(context.options.integer("svm-candidates"));
     Result<CandidateProposer> proposer =
-        CandidateProposer::create(context.instance, std::move(source), context.options.values());
+        CandidateProposer::create(context.instance, std::move(source), candidate_walk_values(context.options));
     if (!proposer.is_ok()) return Status::error("model: " + proposer.message());
     return std::unique_ptr<NeighborhoodStrategy>(std::make_unique<SvmStrategy>(
         context.instance, std::move(model).value(), std::move(proposer).value(), context.clock));

@@ -13,7 +13,6 @@
 #include "lnslab/learn/svm_features.hpp"
 #include "lnslab/learn/svm_model.hpp"
 #include "lnslab/neighborhood/strategy_registry.hpp"
-#include "neighborhood/random_walk_prob.hpp"
 
 namespace lnslab {
 
@@ -22,9 +21,8 @@ inline constexpr OptionSpec kSvmOptions[] = {
     kModelOptionSpec,
     {"svm-candidates", OptionType::kInteger, "20", "SVM: candidate neighborhoods proposed and ranked per iteration", 1.0,
      1000.0},
-    // Handed on to the base strategies that propose the candidates.
-    kWalkConflictsOption,
-    RandomWalkProbStrategy::kOptions[1],
+    kCandidateWalkOptions[0],  // handed on to the base strategies
+    kCandidateWalkOptions[1],
 };
 
 /// Ranks candidates by the model's score of their features.

@@ -53,7 +53,7 @@ public:
          "its predicted gain then floored at 0 (improvement)",
          0.0, 0.0, false, false, kForgettingNames},
         kWalkConflictsOption,
-        RandomWalkProbStrategy::kOptions[1],
+        kStartJoinsOption,
         kTopKOption,
     };
 

@@ -30,19 +30,20 @@ private:
 /// The names random-walk-prob-start-joins accepts.
 inline constexpr std::string_view kYesNo[] = {"yes", "no"};
 
+/// The declaration of random-walk-prob-start-joins, shared by every strategy that hands it on.
+inline constexpr OptionSpec kStartJoinsOption{
+    "random-walk-prob-start-joins", OptionType::kChoice, "yes",
+    "RandomWalkProb: the first drawn agent joins the neighborhood (yes) or only when a walk meets it (no, the "
+    "paper's code)",
+    0.0, 0.0, false, false, kYesNo};
+
 /// The RandomWalkProb heuristic. The first start agent joins the neighborhood (unless
 /// random-walk-prob-start-joins is no, as in the paper's code); later start agents join only when
 /// a walk runs into them (the paper's Algorithm 1). At most kWalksPerNeighborhood walks.
 class RandomWalkProbStrategy final : public NeighborhoodStrategy {
 public:
     /// Its options: walk-conflicts and random-walk-prob-start-joins.
-    static constexpr OptionSpec kOptions[] = {
-        kWalkConflictsOption,
-        {"random-walk-prob-start-joins", OptionType::kChoice, "yes",
-         "RandomWalkProb: the first drawn agent joins the neighborhood (yes) or only when a walk meets it (no, the "
-         "paper's code)",
-         0.0, 0.0, false, false, kYesNo},
-    };
+    static constexpr OptionSpec kOptions[] = {kWalkConflictsOption, kStartJoinsOption};
 
     explicit RandomWalkProbStrategy(const Instance& instance, WalkConflicts conflicts = WalkConflicts::kAll,
                                     bool start_joins = true);
