@@ -83,8 +83,9 @@ TEST(CandidateProposer, HandsItsOptionsToItsBaseStrategies) {
         Rng rng(seed);
         if (!direct.value()->select(holder.view(), 8, rng, agents)) agents.clear();
         std::sort(agents.begin(), agents.end());
-        EXPECT_EQ(first_candidate(vertex_edge, seed), agents) << seed;
-        differing += first_candidate(vertex_edge, seed) != first_candidate({}, seed);
+        const std::vector<int> proposed = first_candidate(vertex_edge, seed);
+        EXPECT_EQ(proposed, agents) << seed;
+        differing += proposed != first_candidate({}, seed);
     }
     EXPECT_GT(differing, 0) << "the option changes some walk, so the proposer read it";
 }

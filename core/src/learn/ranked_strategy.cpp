@@ -10,11 +10,9 @@ namespace lnslab {
 OptionValues candidate_walk_values(const OptionReader& options) {
     OptionValues values;
     for (const OptionSpec& spec : kCandidateWalkOptions) {
-        if (const std::string* given = options.values().find(spec.name)) {
-            const Status set = values.set(spec, *given);
-            assert(set.is_ok());  // checked against the same declaration when it was given
-            (void)set;
-        }
+        const Status set = values.set(spec, options.text(spec.name));
+        assert(set.is_ok());  // the reader's row declares the same option
+        (void)set;
     }
     return values;
 }

@@ -13,7 +13,8 @@
 #include "lnslab/base/options.hpp"
 #include "lnslab/learn/candidates.hpp"
 #include "lnslab/neighborhood/strategy.hpp"
-#include "neighborhood/random_walk_prob.hpp"
+#include "neighborhood/random_walk_prob.hpp"  // kStartJoinsOption
+#include "neighborhood/shortcut_walk.hpp"     // kWalkConflictsOption
 
 namespace lnslab {
 
@@ -21,8 +22,10 @@ namespace lnslab {
 /// candidates: those of the walks, which --profile paper sets. Its other options (its model
 /// among them) stay its own.
 inline constexpr OptionSpec kCandidateWalkOptions[] = {kWalkConflictsOption, kStartJoinsOption};
+static_assert(std::size(kCandidateWalkOptions) == 2, "the svm and nns rows declare both by index");
 
-/// The values given among `options` for kCandidateWalkOptions, for CandidateProposer::create.
+/// The values of kCandidateWalkOptions in `options` (a reader over a row that declares them),
+/// for CandidateProposer::create.
 OptionValues candidate_walk_values(const OptionReader& options);
 
 /// How many of an iteration's candidates are offered and how long each replan may take.

@@ -30,7 +30,8 @@ private:
 /// The names random-walk-prob-start-joins accepts.
 inline constexpr std::string_view kYesNo[] = {"yes", "no"};
 
-/// The declaration of random-walk-prob-start-joins, shared by every strategy that hands it on.
+/// The declaration of random-walk-prob-start-joins: read by RandomWalkProb, declared too by every
+/// strategy that hands it on to one.
 inline constexpr OptionSpec kStartJoinsOption{
     "random-walk-prob-start-joins", OptionType::kChoice, "yes",
     "RandomWalkProb: the first drawn agent joins the neighborhood (yes) or only when a walk meets it (no, the "

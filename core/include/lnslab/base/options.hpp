@@ -84,8 +84,6 @@ public:
     std::vector<int> integers(std::string_view name) const;
     /// The items of a kChoiceList option.
     std::vector<std::string_view> names(std::string_view name) const;
-    /// The values given, for a part that hands them on to the parts it makes.
-    const OptionValues& values() const { return values_; }
 
 private:
     std::string_view raw(std::string_view name) const;

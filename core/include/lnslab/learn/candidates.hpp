@@ -63,7 +63,8 @@ private:
 class CandidateProposer {
 public:
     /// A proposer for `instance` (kept by reference) whose strategies read their options from
-    /// `base_options` (e.g. walk-conflicts; the rest default). Fails for an unknown or learned
+    /// `base_options` (e.g. walk-conflicts; the rest default). Every base strategy sees all of
+    /// them, so a caller passes none of its own (such as its model). Fails for an unknown or learned
     /// strategy, no strategy, sizes outside [1, 10^6] or min_size > max_size, or a count < 1.
     static Result<CandidateProposer> create(const Instance& instance, CandidateSource source,
                                             const OptionValues& base_options = {});
