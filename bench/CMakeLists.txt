@@ -1,4 +1,4 @@
-# lnslab-bench: Google Benchmark microbenchmarks of one LNS iteration (PP vs PBS), SIPP, selection
+# lnslab-bench: Google Benchmark microbenchmarks of one LNS iteration (per replan solver), initial solves, SIPP, selection
 # and distance tables on the paper's maps. `make bench` runs it and writes JSON and a markdown table.
 find_package(benchmark REQUIRED)
 
@@ -6,6 +6,7 @@ add_executable(lnslab-bench
   bench_main.cpp
   bench_scenes.cpp
   distance_bench.cpp
+  initial_bench.cpp
   iteration_bench.cpp
   selection_bench.cpp
   sipp_bench.cpp

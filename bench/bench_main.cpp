@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
         if (!scene.error.empty()) std::fprintf(stderr, "lnslab-bench: %s: %s\n", scene.label.c_str(), scene.error.c_str());
     }
     lnslab::bench::register_iteration_benchmarks(scenes);
+    lnslab::bench::register_initial_benchmarks(scenes);
     lnslab::bench::register_sipp_benchmarks(scenes);
     lnslab::bench::register_selection_benchmarks(scenes);
     lnslab::bench::register_distance_benchmarks(scenes);

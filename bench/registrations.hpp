@@ -7,8 +7,10 @@
 
 namespace lnslab::bench {
 
-/// lns_iteration/<scene>/<pp|pbs>/<strategy>/<M>: one LNS iteration from the initial solution.
+/// lns_iteration/<scene>/<replan solver>/<strategy>/<M>: one LNS iteration from the initial solution.
 void register_iteration_benchmarks(const std::vector<LoadedScene>& scenes);
+/// initial_solve/<scene>/<solver>: one initial solve with every registered initial solver.
+void register_initial_benchmarks(const std::vector<LoadedScene>& scenes);
 /// sipp/<scene>: replanning one agent's path with SIPP against all others.
 void register_sipp_benchmarks(const std::vector<LoadedScene>& scenes);
 /// select/<scene>/<strategy>/8: neighborhood selection alone; select/<scene>/contextual-bandit-only:

@@ -29,7 +29,9 @@ add_executable(lnslab_tests
   collision_table_test.cpp
   conflicts_test.cpp
   distance_table_test.cpp
+  eecbs_test.cpp
   generators_test.cpp
+  joint_optimal.cpp
   lacam2_test.cpp
   lns_fixture.cpp
   lns_test.cpp

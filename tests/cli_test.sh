@@ -62,12 +62,19 @@ expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --time-l
   --strategy intersection --neighborhood-size 4 --out "$work/t.json"
 grep -q '"stop_reason": "time limit"' "$work/t.json" || { echo "FAIL: wall time limit"; failures=$((failures + 1)); }
 
-# LNS2 and LaCAM2 as initial solvers.
+# LNS2, LaCAM2 and EECBS as initial solvers.
 expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 200 --init lns2 --max-iterations 20 --out "$work/n.json"
 grep -q '"solver": "lns2"' "$work/n.json" || { echo "FAIL: lns2 not reported"; failures=$((failures + 1)); }
 grep -q '"collision_curve"' "$work/n.json" || { echo "FAIL: lns2 collision curve missing"; failures=$((failures + 1)); }
 expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 200 --init lacam2 --max-iterations 20 --out "$work/l.json"
 grep -q '"solver": "lacam2"' "$work/l.json" || { echo "FAIL: lacam2 not reported"; failures=$((failures + 1)); }
+# EECBS as initial and as replan solver; a node budget it cannot meet is a clean failure (exit 1).
+expect 0 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 100 --init eecbs --replan eecbs --max-iterations 20 \
+  --out "$work/e.json"
+grep -q '"solver": "eecbs"' "$work/e.json" || { echo "FAIL: eecbs not reported"; failures=$((failures + 1)); }
+expect 1 "" -- "$lnslab" solve --map "$map" --scen "$scen" --agents 200 --init eecbs --eecbs-node-limit 1 --time-limit 0
+grep -qF "eecbs failed after" "$work/out" && grep -qF "EECBS: high-level node limit (1) reached" "$work/out" ||
+  { echo "FAIL: the EECBS node limit is not reported"; failures=$((failures + 1)); }
 
 # A saved solution is a valid starting point; a wrong one is refused.
 "$lnslab" solve --map "$map" --scen "$scen" --agents 150 --seed 3 --time-limit 0 --paths "$work/init.txt" >/dev/null

@@ -42,6 +42,8 @@ constexpr Pin kPins[] = {
     {"init-crowded/lns2", 0x79e0b361bdb1c975ULL},
     {"init/lacam2", 0x18d56011169c615fULL},
     {"init-crowded/lacam2", 0x5b163133e60a6337ULL},
+    {"init/eecbs", 0x9580924fed3f2ce6ULL},
+    {"init-crowded/eecbs", 0x626263d9601a89dcULL},
     {"strategy/random-walk", 0xfb1380b1042affcdULL},
     {"strategy/random-walk-prob", 0x4138c42c4cda17f3ULL},
     {"strategy/intersection", 0x8df8885544c20d4aULL},
@@ -59,8 +61,10 @@ constexpr Pin kPins[] = {
     {"strategy/ori-svm", 0x13aa3d686e345da9ULL},
     {"replan/pp", 0x8b40efd34f9dc54cULL},
     {"replan/pbs", 0x7c44aeb0f9abdf50ULL},
+    {"replan/eecbs", 0x763c48ba227ce74fULL},
     {"profile/paper/pp", 0xb79d44d358834279ULL},
     {"profile/paper/pbs", 0xa578e2fc80536077ULL},
+    {"profile/paper/eecbs", 0xa21261dd5b3079dbULL},
 };
 
 int failures = 0;

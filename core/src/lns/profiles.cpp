@@ -15,6 +15,7 @@ constexpr ProfileSetting kPaper[] = {
     {"pbs-prune", "no"},
     {"pbs-node-limit", "none"},
     {"pbs-time-cap", "20"},
+    {"eecbs-replan-time-cap", "0.6"},
 };
 
 constexpr Profile kProfiles[] = {

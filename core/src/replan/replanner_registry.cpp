@@ -1,6 +1,7 @@
 #include "lnslab/replan/replanner_registry.hpp"
 
 #include "base/name_table.hpp"
+#include "replan/eecbs_replanner.hpp"
 #include "replan/pbs_replanner.hpp"
 #include "replan/prioritized_replanner.hpp"
 #include "io/text_lines.hpp"
@@ -18,10 +19,16 @@ Result<std::unique_ptr<Replanner>> make_pbs(const ReplannerContext& context) {
         std::make_unique<PbsReplanner>(context.instance, PbsOptions::read(context.options)));
 }
 
+Result<std::unique_ptr<Replanner>> make_eecbs(const ReplannerContext& context) {
+    return std::unique_ptr<Replanner>(std::make_unique<EecbsReplanner>(context.instance, context.rng, context.options));
+}
+
 const ReplannerEntry kReplanners[] = {
     {"pp", "prioritized planning: the neighborhood in a fresh random order, one SIPP search per agent",
      PrioritizedReplanner::kOptions, make_prioritized},
     {"pbs", "Priority-Based Search over the neighborhood's priority orders", PbsOptions::kOptions, make_pbs},
+    {"eecbs", "EECBS over the neighborhood against everyone else's paths, w = eecbs-replan-w",
+     EecbsReplanner::kOptions, make_eecbs},
 };
 
 }  // namespace

@@ -94,6 +94,7 @@ void PathTable::insert(int agent, std::span<const std::int32_t> path) {
     if (path.empty()) return;
     const std::size_t last = path.size() - 1;
     moving_steps_ += last;
+    time_bound_ = std::max(time_bound_, static_cast<int>(last));
     for (std::size_t t = 0; t < last; ++t) {
         const int time = static_cast<int>(t);
         insert_visit(writable_slot(path[t]), Visit{time, agent});
@@ -132,6 +133,7 @@ void PathTable::clear() {
     arena_.clear();  // keeps its capacity for the paths to come
     for (auto& free : free_blocks_) free.clear();
     moving_steps_ = 0;
+    time_bound_ = 0;
 }
 
 }  // namespace lnslab

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <utility>
+#include <span>
 #include <vector>
 
 namespace lnslab {
@@ -20,6 +21,8 @@ public:
     std::size_t size() const { return items_.size(); }
     /// Removes all items, keeping the capacity.
     void clear() { items_.clear(); }
+    /// Every stored item, in heap order (for scans that rebuild another list from this one).
+    std::span<const T> items() const { return items_; }
     /// The least item; heap must not be empty.
     const T& top() const { return items_.front(); }
 

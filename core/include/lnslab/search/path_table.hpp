@@ -90,6 +90,9 @@ public:
 
     /// Number of (vertex, time) steps held of agents on the move (parking not counted).
     std::size_t entry_count() const { return moving_steps_; }
+    /// A time after which no vertex's occupancy changes: the longest path inserted since the last
+    /// clear() (removals do not lower it), so a time-expanded search may treat later steps alike.
+    int time_bound() const { return time_bound_; }
     /// Number of cells the table covers.
     int cell_count() const { return cell_count_; }
 
@@ -162,6 +165,7 @@ private:
     Slot empty_slot_;
     int cell_count_ = 0;
     std::size_t moving_steps_ = 0;
+    int time_bound_ = 0;
 };
 
 // Inline: SIPP asks these at every generated successor.
