@@ -44,7 +44,8 @@ int run_report(const ReportOptions& o) {
     Result<Report> built = build_report(db.value());
     if (!built.is_ok()) return fail_input(built.message());
     const Report& report = built.value();
-    const std::string source = fs::absolute(o.database).lexically_normal().string();
+    // As given, so a report committed beside its database names it by a path that holds on every clone.
+    const std::string source = fs::path(o.database).lexically_normal().string();
     if (Status s = write_report(report, source, o.out_dir); !s.is_ok()) return fail_input(s.message());
     std::printf("%d of %d LNS cells done; report.md, best.csv, sizes.csv, initial.csv, replan.csv, overheads.csv and summary.json in %s\n",
                 report.runs, report.lns_cells, o.out_dir.c_str());

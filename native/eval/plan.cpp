@@ -306,7 +306,7 @@ Result<Plan> parse_plan(const std::string& text, const PlanContext& context) {
     if (Status s = read_initial(f.get("initial"), profile, plan.initial); !s.is_ok()) return s;
 
     const json* methods = f.get("methods");
-    if (methods == nullptr || !methods->is_array() || methods->empty()) return f.error("methods", "missing (a list)");
+    if (methods == nullptr || !methods->is_array()) return f.error("methods", "missing (a list; [] runs the initial states only)");
     for (std::size_t i = 0; i < methods->size(); ++i) {
         PlanMethod method;
         if (Status s = read_method((*methods)[i], i, options, profile, method); !s.is_ok()) return s;
@@ -317,10 +317,14 @@ Result<Plan> parse_plan(const std::string& text, const PlanContext& context) {
     }
 
     const json* limits = f.get("time_limits");
-    if (limits == nullptr || !limits->is_array() || limits->empty()) {
+    const bool initial_only = plan.methods.empty();
+    if (initial_only && limits != nullptr && !(limits->is_array() && limits->empty())) {
+        return f.error("time_limits", "must be absent or [] in a plan without methods (initial states only)");
+    }
+    if (!initial_only && (limits == nullptr || !limits->is_array() || limits->empty())) {
         return f.error("time_limits", "missing (a list of LNS seconds, e.g. [60, 300])");
     }
-    for (const json& t : *limits) {
+    for (const json& t : initial_only ? json::array() : *limits) {
         if (!t.is_number() || !(t.get<double>() > 0.0) || !std::isfinite(t.get<double>())) {
             return f.error("time_limits", "must be positive numbers");
         }

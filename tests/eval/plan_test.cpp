@@ -143,6 +143,9 @@ TEST(EvalPlan, BadPlansNameTheField) {
     EXPECT_EQ(parse_error("{" + maps + rw + R"("time_limits": [1], "seed": [1]})"), "seed: unknown field");
     EXPECT_EQ(parse_error("{" + maps + rw + R"("time_limits": []})"), "time_limits: missing (a list of LNS seconds, e.g. [60, 300])");
     EXPECT_EQ(parse_error("{" + maps + rw + R"("time_limits": [0]})"), "time_limits: must be positive numbers");
+    EXPECT_EQ(parse_error("{" + maps + R"("time_limits": [1]})"), "methods: missing (a list; [] runs the initial states only)");
+    EXPECT_EQ(parse_error("{" + maps + R"("methods": [], "time_limits": [60]})"),
+              "time_limits: must be absent or [] in a plan without methods (initial states only)");
     EXPECT_EQ(parse_error("{" + maps + R"("methods": [{"name": "X", "strategy": "nope"}], "time_limits": [1]})"),
               "methods.X.strategy: " + [] {
                   SessionConfig c;
@@ -279,7 +282,13 @@ TEST(EvalPlan, TheBenchPlansParse) {
                               Expected{"validation-60s-medium.json", 24, 72},
                               Expected{"seeds-60s-medium.json", 90, 270},
                               Expected{"seeds-60s-m16.json", 15, 30},
-                              Expected{"seed0-60s-m16.json", 15, 30}}) {
+                              Expected{"seed0-60s-m16.json", 15, 30},
+                              Expected{"init-max-lns2-lacam2.json", 240, 0},
+                              Expected{"init-medium-eecbs.json", 360, 0},
+                              Expected{"init-small-eecbs.json", 6, 0},
+                              Expected{"lacam2-eecbs-60s-medium.json", 36, 108},
+                              Expected{"lacam2-300s-max.json", 12, 12},
+                              Expected{"eecbs-300s-medium.json", 12, 12}}) {
         native::PlanContext context;
         context.plan_file = std::string(LNSLAB_SOURCE_DIR) + "/bench/plans/" + e.file;
         context.working_dir = "/tmp";
