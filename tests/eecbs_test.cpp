@@ -109,6 +109,41 @@ TEST(FocalAStar, TradesCostForFewerConflictsWithinTheBound) {
     for (std::size_t t = 0; t < path.size(); ++t) EXPECT_NE(path[t], instance.agent(1).goal) << "t " << t;
 }
 
+TEST(FocalAStar, ReturnsAConnectedPathWithinTheBoundAgainstCrowdedPaths) {
+    // Past the last time the other paths change, states differ by vertex only and a node's g can
+    // drop after its children were made; the path must still be one connected walk.
+    int planned = 0;
+    for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+        const Instance instance = tiny_random(seed, 8, 14);
+        testing::SteppingClock clock(1e-3);  // bounds the solve: its deadline expires after 1000 readings
+        Rng rng(seed);
+        Solution others_paths;
+        InitialSolveStats stats;
+        if (!solve_initial("lacam2", instance, rng, Deadline(clock, 1.0), others_paths, stats).is_ok()) continue;
+        PathTable others(instance.grid().cell_count());
+        for (int a = 1; a < instance.agent_count(); ++a) others.insert(a, others_paths[static_cast<std::size_t>(a)]);
+        AgentConstraints none(instance.grid().cell_count());
+        FocalAStar planner(instance);
+        for (const double w : {1.5, 5.0}) {
+            Path path;
+            int lower_bound = 0;
+            ASSERT_TRUE(planner.plan({0, none, nullptr, others, 0, w}, path, lower_bound)) << "seed " << seed;
+            ASSERT_FALSE(path.empty());
+            EXPECT_EQ(path.front(), instance.agent(0).start) << "seed " << seed;
+            EXPECT_EQ(path.back(), instance.agent(0).goal) << "seed " << seed;
+            for (std::size_t t = 1; t < path.size(); ++t) {
+                ASSERT_TRUE(path[t] == path[t - 1] || instance.grid().adjacent(path[t - 1], path[t]))
+                    << "seed " << seed << " w " << w << " t " << t;
+            }
+            EXPECT_EQ(path_cost(path), static_cast<int>(path.size()) - 1) << "trimmed";
+            EXPECT_LE(static_cast<double>(path_cost(path)), w * lower_bound) << "seed " << seed;
+            EXPECT_LE(lower_bound, path_cost(path));
+            ++planned;
+        }
+    }
+    EXPECT_GT(planned, 200);
+}
+
 TEST(FocalAStar, RespectsVertexEdgeAndLengthConstraints) {
     const Instance instance = testing::instance_from_rows({"....."}, {{0, 0, 4, 0}}).value();
     PathTable others(instance.grid().cell_count());

@@ -208,6 +208,7 @@ bool Eecbs::generate_child(std::int32_t parent, const CbsConstraint& constraint,
         int lower_bound = 0;
         const bool found = plan_agent(agent, parent, &constraint, scratch_, lower_bound);
         if (!found) {
+            stats_.timed_out = stats_.timed_out || low_.timed_out();  // not infeasible: out of time
             attach(agent, parent_path_.back());
             restore_parent_paths();
             return false;
@@ -376,12 +377,15 @@ Eecbs::Expansion Eecbs::expand(std::int32_t id, bool allow_bypass) {
             const std::int32_t child = new_node();
             if (!generate_child(id, split[i], child)) {
                 --node_count_;
+                if (stats_.timed_out) return Expansion::kTimedOut;
                 continue;
             }
             children[i] = child;
             const Node& c = nodes_[static_cast<std::size_t>(child)];
             const Node& n = nodes_[static_cast<std::size_t>(id)];
-            if (allow_bypass && options_.bypass && c.soc <= scaled(options_.suboptimality, lower_bound_) && c.d() < n.d()) {
+            // As published, the second child is not adopted when the first had no paths.
+            const bool may_bypass = allow_bypass && options_.bypass && (i == 0 || children[0] >= 0);
+            if (may_bypass && c.soc <= scaled(options_.suboptimality, lower_bound_) && c.d() < n.d()) {
                 bool within = true;
                 for (std::size_t k = 0; k < c.paths.size() && within; ++k) {
                     const Path& p = path_store_[static_cast<std::size_t>(c.paths[k].path)];
@@ -489,8 +493,7 @@ Status Eecbs::solve(std::span<const int> agents, const PathTable* fixed, std::in
             }
             return finish(Status::ok());
         }
-        if (low_.timed_out()) {
-            stats_.timed_out = true;
+        if (result == Expansion::kTimedOut) {
             return finish(Status::error("EECBS: time limit reached after " + std::to_string(stats_.expanded) +
                                         " high-level expansions"));
         }

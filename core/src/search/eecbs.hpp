@@ -114,7 +114,7 @@ private:
             return x.node > y.node;
         }
     };
-    enum class Expansion { kExpanded, kSolved };
+    enum class Expansion { kExpanded, kSolved, kTimedOut };
 
     const Path& path_of(int agent) const { return path_store_[static_cast<std::size_t>(current_[static_cast<std::size_t>(agent)])]; }
     std::int32_t store_path(const Path& path);

@@ -82,11 +82,14 @@ void FocalAStar::open(std::int32_t id) {
 }
 
 void FocalAStar::build_path(std::int32_t goal, Path& path) const {
-    path.assign(static_cast<std::size_t>(nodes_[static_cast<std::size_t>(goal)].g) + 1, kNoVertex);
+    // By parent links, not by g: past the static time a node's g may have dropped after its
+    // children were made, so a child's g can exceed its parent's by more than one. The chain is a
+    // valid path all the same (everything is static there), no longer than the goal's g.
+    path.clear();
     for (std::int32_t id = goal; id >= 0; id = nodes_[static_cast<std::size_t>(id)].parent) {
-        const Node& n = nodes_[static_cast<std::size_t>(id)];
-        path[static_cast<std::size_t>(n.g)] = n.vertex;
+        path.push_back(nodes_[static_cast<std::size_t>(id)].vertex);
     }
+    std::reverse(path.begin(), path.end());
 }
 
 bool FocalAStar::plan(const FocalRequest& request, Path& path, int& path_lower_bound) {
