@@ -453,10 +453,10 @@ Status Eecbs::solve(std::span<const int> agents, const PathTable* fixed, std::in
     };
 
     const std::int32_t root = new_node();
-    std::vector<int> order(k);
-    std::iota(order.begin(), order.end(), 0);
-    rng.shuffle(std::span<int>(order));
-    for (const int a : order) {
+    order_.resize(k);
+    std::iota(order_.begin(), order_.end(), 0);
+    rng.shuffle(std::span<int>(order_));
+    for (const int a : order_) {
         int lower_bound = 0;
         if (!plan_agent(a, root, nullptr, scratch_, lower_bound)) {
             if (low_.timed_out()) return finish(Status::error("EECBS: time limit reached while planning the root"));

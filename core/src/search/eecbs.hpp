@@ -166,6 +166,7 @@ private:
     std::vector<std::int32_t> current_lb_;
     std::vector<std::int32_t> target_;      // scratch of switch_to
     std::vector<std::int32_t> target_lb_;
+    std::vector<int> order_;                // the root's planning order (reused: a replan allocates nothing)
     std::vector<std::int32_t> replanned_;   // the child's replanned agents, with their parent's paths
     std::vector<std::int32_t> parent_path_;
     std::vector<std::int32_t> parent_lb_;
